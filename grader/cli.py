@@ -1,0 +1,124 @@
+"""The `grader` command. It only parses arguments and calls the library; every error
+becomes a one-line message and an exit code here, and nowhere else.
+
+Exit codes: 0 done (whatever the score); 1 an answer or submission could not be read;
+2 bad arguments or a bad problem file; 3 an internal error (a bug: please report it).
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+
+from grader import __version__
+from grader.errors import GraderError, ProblemError, UsageError
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message: str) -> None:  # argparse's own exit would bypass our codes
+        raise UsageError(f"{message} (see '{self.prog} --help')")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = _Parser(prog="grader", description="Step-by-step autograder for Computer "
+                     "Graphics algorithms (DDA, Bresenham, midpoint circle and ellipse, ...).")
+    parser.add_argument("--version", action="version", version=f"cg-grader {__version__}")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
+    sub.required = True
+
+    p = sub.add_parser("solve", help="print a problem's reference trace (the answer key)")
+    p.add_argument("problem", help="a problem file (YAML)")
+    p.add_argument("--format", choices=("text", "csv", "json", "md"), default="text")
+    p.set_defaults(run=cmd_solve)
+
+    p = sub.add_parser("template", help="write a blank answer file with the right headers")
+    p.add_argument("problem", help="a problem file (YAML)")
+    p.add_argument("--format", choices=("csv", "json"), default="csv")
+    p.add_argument("-o", "--output", help="write here instead of standard output")
+    p.set_defaults(run=cmd_template)
+
+    p = sub.add_parser("validate", help="check problem files (files and folders)")
+    p.add_argument("paths", nargs="+", metavar="PATH")
+    p.set_defaults(run=cmd_validate)
+
+    p = sub.add_parser("demo", help="render the bundled problems into reports/demo/")
+    p.add_argument("--out", default=str(Path("reports") / "demo"), help="output folder")
+    p.set_defaults(run=cmd_demo)
+    return parser
+
+
+def cmd_solve(args: argparse.Namespace) -> int:
+    from grader.problem import load_problem
+    from grader.tables import render
+
+    _write_stdout(render(load_problem(args.problem), args.format))
+    return 0
+
+
+def cmd_template(args: argparse.Namespace) -> int:
+    from grader.files import write_atomic
+    from grader.problem import load_problem
+    from grader.tables import render_template
+
+    text = render_template(load_problem(args.problem), args.format)
+    if args.output:
+        write_atomic(args.output, text)
+        print(f"wrote {args.output}", file=sys.stderr)
+    else:
+        _write_stdout(text)
+    return 0
+
+
+def cmd_validate(args: argparse.Namespace) -> int:
+    from grader.errors import ProblemFileErrors
+    from grader.problem import load_problems
+
+    problems, issues = load_problems(args.paths)
+    for problem in problems:
+        print(f"ok  {problem.path}  ({problem.id}, {problem.kind}, {len(problem.trace.rows)} rows)")
+    if issues:
+        raise ProblemFileErrors(issues)
+    if not problems:
+        raise ProblemError("no problem files (*.yaml, *.yml) found", source=" ".join(args.paths))
+    print(f"{len(problems)} problem file{'s' if len(problems) != 1 else ''} valid")
+    return 0
+
+
+def cmd_demo(args: argparse.Namespace) -> int:
+    from grader.demo import run_demo
+
+    index = run_demo(args.out)
+    print(f"Reports written to {index.parent}{os.sep}")
+    print(f"Open {index} in a browser.")
+    return 0
+
+
+def _write_stdout(text: str) -> None:
+    sys.stdout.write(text)
+    sys.stdout.flush()
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    try:
+        args = build_parser().parse_args(argv)
+        return args.run(args)
+    except GraderError as exc:
+        for line in str(exc).splitlines():
+            print(f"grader: error: {line}", file=sys.stderr)
+        return exc.exit_code
+    except KeyboardInterrupt:
+        print("grader: interrupted", file=sys.stderr)
+        return 130
+    except BrokenPipeError:
+        # `grader solve ... | head`: the reader left; that is not an error of ours.
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 0
+    except Exception as exc:  # a bug: one line, never a traceback, unless asked for
+        if os.environ.get("GRADER_DEBUG"):
+            raise
+        print(f"grader: internal error: {type(exc).__name__}: {exc} "
+              "(set GRADER_DEBUG=1 for details, and please report it)", file=sys.stderr)
+        return 3

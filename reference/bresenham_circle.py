@@ -1,0 +1,121 @@
+"""Bresenham's circle, d0 = 3 − 2r, first octant from (0, r), mirrored and translated.
+
+While x < y: if d < 0 then d += 4x + 6, else d += 4(x − y) + 10 and y −= 1; then x += 1.
+The updates use the old x and y (the form that plots the same pixels as the midpoint
+circle: d_k = 2·p_k + 1). Row k holds d_k and the next point (x_{k+1}, y_{k+1}).
+
+>>> from reference.kind import solve
+>>> t = solve(KIND, {"radius": 8})
+>>> [(r["d"], r["x"], r["y"]) for r in t.rows]
+[(-13, 1, 8), (-7, 2, 8), (3, 3, 7), (-11, 4, 7), (7, 5, 6), (5, 6, 5)]
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+from reference.circle_common import (
+    GIVEN_SCHEMA,
+    PLOTS,
+    circle_pixels,
+    octant_rows,
+    radius_and_center,
+)
+from reference.kind import Column, Field, Kind, Row, choice, exact
+
+
+@dataclass(frozen=True)
+class Params:
+    radius: int
+    center: tuple[int, int]
+    plot: str
+
+    @property
+    def d0(self) -> int:
+        return 3 - 2 * self.radius
+
+
+@dataclass(frozen=True)
+class State:
+    params: Params
+    k: int
+    d: int   # d_k
+    x: int   # x_{k+1}
+    y: int   # y_{k+1}
+
+
+def prepare(given: Mapping[str, Any], options: Mapping[str, Any]) -> Params:
+    radius, center = radius_and_center(given)
+    return Params(radius, center, choice(options, "plot", PLOTS))
+
+
+def setup(p: Params, rows: Sequence[Mapping[str, Any]] = ()) -> Row:
+    return {"d0": p.d0}
+
+
+def _decide(p: Params, k: int, decision: int, x: int, y: int) -> State:
+    return State(p, k, decision, x + 1, y if decision < 0 else y - 1)
+
+
+def first(p: Params, setup: Mapping[str, Any] | None = None) -> State | None:
+    if p.radius == 0:
+        return None
+    d0 = exact(setup["d0"]) if setup and setup.get("d0") is not None else p.d0
+    return _decide(p, 0, d0, 0, p.radius)
+
+
+def step(s: State) -> State | None:
+    if s.x >= s.y:
+        return None
+    # The point this row's decision started from: the update uses the old x and y.
+    x, y = s.x - 1, (s.y + 1 if s.d >= 0 else s.y)
+    decision = s.d + 4 * x + 6 if s.d < 0 else s.d + 4 * (x - y) + 10
+    return _decide(s.params, s.k + 1, decision, s.x, s.y)
+
+
+def from_row(p: Params, values: Mapping[str, Any]) -> State:
+    return State(p, int(values["k"]), exact(values["d"]), exact(values["x"]), exact(values["y"]))
+
+
+def row(s: State) -> Row:
+    return {"k": s.k, "d": s.d, "x": s.x, "y": s.y}
+
+
+def result(p: Params, rows: Sequence[Mapping[str, Any]]) -> Row:
+    return {"pixels": circle_pixels(p.radius, p.center, p.plot, rows)}
+
+
+def estimate(p: Params) -> int:
+    return octant_rows(p.radius)
+
+
+KIND = Kind(
+    name="bresenham_circle",
+    title="Bresenham circle",
+    given_schema=GIVEN_SCHEMA,
+    options_schema={
+        "type": "object",
+        "additionalProperties": False,
+        "properties": {"plot": {"enum": list(PLOTS)}},
+    },
+    setup_fields=(Field("d0", "d0", aliases=("d_0", "p0", "p_0", "initial d",
+                                             "initial decision parameter")),),
+    step_fields=(
+        Field("k", "k", weight=0, aliases=("step", "iteration", "i")),
+        Field("d", "d_k", aliases=("d_k", "dk", "p", "p_k", "pk", "decision parameter",
+                                   "decision")),
+        Field("x", "x_{k+1}", weight=0, aliases=("x_k+1", "xk+1", "next x")),
+        Field("y", "y_{k+1}", aliases=("y_k+1", "yk+1", "next y")),
+    ),
+    result_fields=(Field("pixels", "pixels"),),
+    columns=(
+        Column("k", ("k",)),
+        Column("d_k", ("d",)),
+        Column("(x_{k+1}, y_{k+1})", ("x", "y")),
+    ),
+    prepare=prepare, setup=setup, first=first, step=step, from_row=from_row, row=row,
+    result=result, estimate=estimate,
+    doc=__doc__ or "",
+)
