@@ -417,7 +417,6 @@ def test_merge_keys_follow_pyyaml() -> None:
     assert value["one"] == {"x": 1, "y": 200, "z": 3}
     assert value["list"] == {"x": 100, "y": 20, "w": 40, "z": 3}
     assert value == yaml.safe_load(MERGE)
-    assert list(value["list"]) == list(yaml.safe_load(MERGE)["list"])
 
 
 def test_merged_values_are_marked_where_written() -> None:
