@@ -40,6 +40,13 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("-o", "--output", help="write here instead of standard output")
     p.set_defaults(run=cmd_template)
 
+    p = sub.add_parser("check", help="grade one answer against one problem")
+    p.add_argument("problem", help="a problem file (YAML)")
+    p.add_argument("answer", help="the answer: CSV, JSON or XLSX")
+    p.add_argument("--json", action="store_true", help="print the result as JSON")
+    p.add_argument("--html", metavar="FILE", help="also write a one-answer HTML report")
+    p.set_defaults(run=cmd_check)
+
     p = sub.add_parser("validate", help="check problem files (files and folders)")
     p.add_argument("paths", nargs="+", metavar="PATH")
     p.set_defaults(run=cmd_validate)
@@ -72,16 +79,46 @@ def cmd_template(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_check(args: argparse.Namespace) -> int:
+    from grader.answers import read_answer
+    from grader.grade import grade
+    from grader.problem import load_problem
+    from grader.report import render_json, render_terminal, use_colour
+
+    problem = load_problem(args.problem)
+    result = grade(problem, read_answer(args.answer, problem))
+    if args.html:
+        from grader.files import write_atomic
+        from grader.report import render_html
+
+        write_atomic(args.html, render_html([result], heading=f"{problem.title}: your answer"))
+    if args.json:
+        _write_stdout(render_json(result))
+    else:
+        _write_stdout(render_terminal(result, colour=use_colour(sys.stdout)))
+    if args.html:
+        print(f"wrote {args.html}", file=sys.stderr)
+    return 0
+
+
 def cmd_validate(args: argparse.Namespace) -> int:
     from grader.errors import ProblemFileErrors
     from grader.problem import load_problems
+    from grader.selftest import self_test
 
-    problems, issues = load_problems(args.paths)
-    for problem in problems:
-        print(f"ok  {problem.path}  ({problem.id}, {problem.kind}, {len(problem.trace.rows)} rows)")
+    loaded, issues = load_problems(args.paths)
+    problems = []
+    for problem in loaded:
+        failures = self_test(problem)
+        if failures:
+            issues.extend(failures)
+            continue
+        problems.append(problem)
+        print(f"ok  {problem.path}  ({problem.id}, {problem.kind}, {len(problem.trace.rows)} rows,"
+              " answer key earns full marks)")
     if issues:
         raise ProblemFileErrors(issues)
-    if not problems:
+    if not loaded:
         raise ProblemError("no problem files (*.yaml, *.yml) found", source=" ".join(args.paths))
     print(f"{len(problems)} problem file{'s' if len(problems) != 1 else ''} valid")
     return 0

@@ -34,12 +34,12 @@ PROBLEM_SUFFIXES = (".yaml", ".yml")
 class Rubric:
     """How a problem's marks are shared out (SPEC.md, "Problem files")."""
 
-    setup: float = 0.2
-    steps: float = 0.6
-    result: float = 0.2
-    follow_through: float = 0.5
-    extra_row_penalty: float = 0.5
-    fields: Mapping[str, float] = field(default_factory=dict)
+    setup: Fraction = Fraction(1, 5)
+    steps: Fraction = Fraction(3, 5)
+    result: Fraction = Fraction(1, 5)
+    follow_through: Fraction = Fraction(1, 2)
+    extra_row_penalty: Fraction = Fraction(1, 2)
+    fields: Mapping[str, Fraction] = field(default_factory=dict)
     require: tuple[str, ...] = ()
 
 
@@ -119,15 +119,15 @@ def _build(doc: Mapping[str, Any], marks: Mapping, source: str, stem: str) -> Pr
     kind = KINDS[doc["kind"]]
     rubric_doc = doc.get("rubric", {})
     rubric = Rubric(
-        setup=rubric_doc.get("setup", Rubric.setup),
-        steps=rubric_doc.get("steps", Rubric.steps),
-        result=rubric_doc.get("result", Rubric.result),
-        follow_through=rubric_doc.get("follow_through", Rubric.follow_through),
-        extra_row_penalty=rubric_doc.get("extra_row_penalty", Rubric.extra_row_penalty),
-        fields=dict(rubric_doc.get("fields", {})),
+        setup=_exact(rubric_doc.get("setup", Rubric.setup)),
+        steps=_exact(rubric_doc.get("steps", Rubric.steps)),
+        result=_exact(rubric_doc.get("result", Rubric.result)),
+        follow_through=_exact(rubric_doc.get("follow_through", Rubric.follow_through)),
+        extra_row_penalty=_exact(rubric_doc.get("extra_row_penalty", Rubric.extra_row_penalty)),
+        fields={k: _exact(v) for k, v in rubric_doc.get("fields", {}).items()},
         require=tuple(rubric_doc.get("require", ())),
     )
-    total = Fraction(rubric.setup) + Fraction(rubric.steps) + Fraction(rubric.result)
+    total = rubric.setup + rubric.steps + rubric.result
     if total != 1:
         issues.append(_issue(f"setup + steps + result must add up to 1, not {float(total):g}",
                              source, marks, ("rubric",)))
@@ -142,8 +142,8 @@ def _build(doc: Mapping[str, Any], marks: Mapping, source: str, stem: str) -> Pr
             issues.append(_issue(_unknown(name, setup_names, "setup field"), source, marks,
                                  ("rubric", "require", i)))
     tolerance_doc = doc.get("tolerance", {})
-    tolerance = Tolerance(abs=Fraction(tolerance_doc.get("abs", Tolerance.abs)),
-                          rel=Fraction(tolerance_doc.get("rel", Tolerance.rel)))
+    tolerance = Tolerance(abs=_exact(tolerance_doc.get("abs", Tolerance.abs)),
+                          rel=_exact(tolerance_doc.get("rel", Tolerance.rel)))
     given, options = doc["given"], doc.get("options", {})
     try:
         trace = solve(kind, given, options)
@@ -268,6 +268,11 @@ def _dotted(path: Sequence) -> str:
     for part in path:
         out += f"[{part}]" if isinstance(part, int) else (f".{part}" if out else str(part))
     return out
+
+
+def _exact(value: Any) -> Fraction:
+    """A rubric number as an exact fraction (a float as the decimal it prints as)."""
+    return Fraction(repr(value)) if isinstance(value, float) else Fraction(value)
 
 
 def _is_id(text: str) -> bool:

@@ -23,7 +23,7 @@ from reference.circle_common import (
     octant_rows,
     radius_and_center,
 )
-from reference.kind import Column, Field, Kind, Row, choice, exact
+from reference.kind import Column, Field, Kind, Mutant, Row, choice, exact
 
 
 @dataclass(frozen=True)
@@ -83,6 +83,25 @@ def row(s: State) -> Row:
     return {"k": s.k, "d": s.d, "x": s.x, "y": s.y}
 
 
+def _new_point_update(s: State) -> State | None:
+    """The post-increment form (x += 1 before the update): plots other pixels."""
+    if s.x >= s.y:
+        return None
+    decision = s.d + 4 * s.x + 6 if s.d < 0 else s.d + 4 * (s.x - s.y) + 10
+    return _decide(s.params, s.k + 1, decision, s.x, s.y)
+
+
+def _explain(before: State | None, after: State) -> str:
+    if before is None:
+        return f"d0 = 3 − 2r = 3 − {2 * after.params.radius} = {after.d}"
+    x, y = before.x - 1, (before.y + 1 if before.d >= 0 else before.y)
+    if before.d < 0:
+        return (f"d_{before.k} = {before.d} < 0: d_{after.k} = d_{before.k} + 4x_{before.k} + 6 = "
+                f"{before.d} + {4 * x} + 6 = {after.d}")
+    return (f"d_{before.k} = {before.d} >= 0: d_{after.k} = d_{before.k} + 4(x_{before.k} − "
+            f"y_{before.k}) + 10 = {before.d} + {4 * (x - y)} + 10 = {after.d}")
+
+
 def result(p: Params, rows: Sequence[Mapping[str, Any]]) -> Row:
     return {"pixels": circle_pixels(p.radius, p.center, p.plot, rows)}
 
@@ -101,7 +120,8 @@ KIND = Kind(
         "properties": {"plot": {"enum": list(PLOTS)}},
     },
     setup_fields=(Field("d0", "d0", aliases=("d_0", "p0", "p_0", "initial d",
-                                             "initial decision parameter")),),
+                                             "initial decision parameter"),
+                        doc="d0 = 3 − 2r"),),
     step_fields=(
         Field("k", "k", weight=0, aliases=("step", "iteration", "i")),
         Field("d", "d_k", aliases=("d_k", "dk", "p", "p_k", "pk", "decision parameter",
@@ -115,7 +135,21 @@ KIND = Kind(
         Column("d_k", ("d",)),
         Column("(x_{k+1}, y_{k+1})", ("x", "y")),
     ),
+    mutants=(
+        Mutant("new_coordinate_in_update",
+               "d is updated with the point before the step: d += 4x_k + 6, or "
+               "4(x_k − y_k) + 10 when y steps down; x += 1 comes after the update.",
+               step=_new_point_update),
+        Mutant("wrong_p0", "d0 = 3 − 2r for the Bresenham circle (1 − r is the midpoint "
+                           "circle's p0).",
+               first=lambda p, setup=None: _decide(p, 0, 1 - p.radius, 0, p.radius)
+               if p.radius else None),
+    ),
+    explain=_explain,
     prepare=prepare, setup=setup, first=first, step=step, from_row=from_row, row=row,
     result=result, estimate=estimate,
+    origin=lambda p: (0, p.radius),
+    initial={"d0": (None, "d")},
+    ignored=("condition", "d<0", "dk<0", "p<0", "pk<0", "update"),
     doc=__doc__ or "",
 )

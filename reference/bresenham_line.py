@@ -21,10 +21,21 @@ Hearn & Baker's example, (20, 10) to (30, 18):
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any
 
-from reference.kind import POINT_SCHEMA, Column, Field, Kind, Row, choice, exact, point, sign
+from reference.kind import (
+    POINT_SCHEMA,
+    Column,
+    Field,
+    Kind,
+    Mutant,
+    Row,
+    choice,
+    exact,
+    point,
+    sign,
+)
 
 TIES = ("p_ge_0_steps", "p_gt_0_steps")
 
@@ -114,6 +125,27 @@ def result(p: Params, rows: Sequence[Mapping[str, Any]]) -> Row:
     return {"pixels": pixels}
 
 
+def _no_minus_2dmajor(s: State) -> State | None:
+    """The update that forgets the −2·dmajor term when the minor axis moved."""
+    p = s.params
+    if s.k + 1 >= p.dmajor:
+        return None
+    return _decide(p, s.k + 1, s.p + 2 * p.dminor, s.x, s.y)
+
+
+def _explain(before: State | None, after: State) -> str:
+    p = after.params
+    major, minor = ("x", "y") if p.x_major else ("y", "x")
+    if before is None:
+        return f"p0 = 2d{minor} − d{major} = 2·{p.dminor} − {p.dmajor} = {p.p0}"
+    if _moves_minor(p, before.p):
+        return (f"p_{before.k} = {before.p} >= 0, so {minor} stepped: p_{after.k} = p_{before.k} "
+                f"+ 2d{minor} − 2d{major} = {before.p} + {2 * p.dminor} − {2 * p.dmajor} = "
+                f"{after.p}")
+    return (f"p_{before.k} = {before.p} < 0, so {minor} stayed: p_{after.k} = p_{before.k} + "
+            f"2d{minor} = {before.p} + {2 * p.dminor} = {after.p}")
+
+
 def estimate(p: Params) -> int:
     return p.dmajor
 
@@ -140,7 +172,8 @@ KIND = Kind(
     setup_fields=(
         Field("dx", "dx", aliases=("delta x", "Δx", "|dx|")),
         Field("dy", "dy", aliases=("delta y", "Δy", "|dy|")),
-        Field("p0", "p0", aliases=("p_0", "initial p", "initial decision parameter")),
+        Field("p0", "p0", aliases=("p_0", "initial p", "initial decision parameter"),
+              doc="p0 = 2·dminor − dmajor, 2dy − dx for a gentle line"),
     ),
     step_fields=(
         Field("k", "k", weight=0, aliases=("step", "iteration", "i")),
@@ -154,7 +187,31 @@ KIND = Kind(
         Column("p_k", ("p",)),
         Column("(x_{k+1}, y_{k+1})", ("x", "y")),
     ),
+    mutants=(
+        Mutant("wrong_tie_rule",
+               "A tie p_k = 0 moves the minor axis too: the test is p_k >= 0 (Hearn & Baker).",
+               params=lambda p: replace(p, tie="p_gt_0_steps") if p.tie == "p_ge_0_steps"
+               else replace(p, tie="p_ge_0_steps")),
+        Mutant("swapped_axes",
+               "When |dy| > |dx| the line is steep: y is stepped every row, p0 = 2dx − dy, "
+               "and p += 2dx (− 2dy when x moves).",
+               params=lambda p: replace(p, x_major=not p.x_major) if p.dx != p.dy else None),
+        Mutant("sign_error",
+               "For a line going down, y decreases by 1 when it moves (y_{k+1} = y_k − 1).",
+               params=lambda p: replace(p, sy=1) if p.sy < 0 else None),
+        Mutant("sign_error",
+               "For a line going left, x decreases by 1 when it moves (x_{k+1} = x_k − 1).",
+               params=lambda p: replace(p, sx=1) if p.sx < 0 else None),
+        Mutant("missing_term",
+               "When the minor axis moves the update is p_{k+1} = p_k + 2dminor − 2dmajor "
+               "(2dy − 2dx for a gentle line): the −2dmajor term is missing.",
+               step=_no_minus_2dmajor),
+    ),
+    explain=_explain,
     prepare=prepare, setup=setup, first=first, step=step, from_row=from_row, row=row,
     result=result, estimate=estimate, weights=weights,
+    origin=lambda p: p.start,
+    initial={"p0": (None, "p")},
+    ignored=("condition", "p<0", "pk<0", "p_k<0", "p<0?", "update"),
     doc=__doc__ or "",
 )

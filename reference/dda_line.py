@@ -18,7 +18,7 @@ the textbook's; ``half_even``; ``floor``).
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from fractions import Fraction
 from typing import Any
 
@@ -28,11 +28,19 @@ from reference.kind import (
     Column,
     Field,
     Kind,
+    Mutant,
     Row,
     choice,
     exact,
     point,
 )
+
+#: the conventions a problem may choose; the others in `MISTAKEN_ROUNDING` are mistakes
+ROUNDINGS = tuple(ROUNDING)
+MISTAKEN_ROUNDING = {
+    # C's (int)(v + 0.5): truncates towards zero, wrong for negative positions
+    "toward_zero": lambda v: int(Fraction(v) + Fraction(1, 2)),
+}
 
 
 @dataclass(frozen=True)
@@ -87,7 +95,7 @@ def from_row(p: Params, values: Mapping[str, Any]) -> State:
 
 
 def row(s: State) -> Row:
-    plot = ROUNDING[s.params.rounding]
+    plot = ROUNDING.get(s.params.rounding) or MISTAKEN_ROUNDING[s.params.rounding]
     return {"k": s.k, "x": s.x, "y": s.y, "plot_x": plot(s.x), "plot_y": plot(s.y)}
 
 
@@ -95,6 +103,22 @@ def result(p: Params, rows: Sequence[Mapping[str, Any]]) -> Row:
     pixels = [(r["plot_x"], r["plot_y"]) for r in rows
               if r.get("plot_x") is not None and r.get("plot_y") is not None]
     return {"pixels": pixels}
+
+
+def _explain(before: State | None, after: State) -> str:
+    p = after.params
+    if before is None:
+        return f"the first row is the start point ({after.x}, {after.y})"
+    return (f"x_{after.k} = x_{before.k} + x_inc = {before.x} + {p.x_inc} = {after.x} and "
+            f"y_{after.k} = {before.y} + {p.y_inc} = {after.y}, plotted rounded half up")
+
+
+def _swapped_steps(p: Params) -> Params | None:
+    shorter = min(abs(p.dx), abs(p.dy))
+    if shorter == 0 or shorter == p.steps:
+        return None
+    return replace(p, steps=shorter, x_inc=exact(Fraction(p.dx, shorter)),
+                   y_inc=exact(Fraction(p.dy, shorter)))
 
 
 def estimate(p: Params) -> int:
@@ -122,12 +146,13 @@ KIND = Kind(
     options_schema={
         "type": "object",
         "additionalProperties": False,
-        "properties": {"rounding": {"enum": list(ROUNDING)}},
+        "properties": {"rounding": {"enum": list(ROUNDINGS)}},
     },
     setup_fields=(
-        Field("dx", "dx", aliases=("delta x", "Δx")),
+        Field("dx", "dx", aliases=("delta x", "Δx"), doc="dx = x2 − x1"),
         Field("dy", "dy", aliases=("delta y", "Δy")),
-        Field("steps", "steps", aliases=("step count", "length", "n")),
+        Field("steps", "steps", aliases=("step count", "length", "n"),
+              doc="steps = max(|dx|, |dy|)"),
         Field("x_inc", "x_inc", aliases=("x increment", "xincrement", "dx/steps", "Δx/steps")),
         Field("y_inc", "y_inc", aliases=("y increment", "yincrement", "dy/steps", "Δy/steps")),
     ),
@@ -145,7 +170,32 @@ KIND = Kind(
         Column("y_k", ("y",)),
         Column("(round(x), round(y))", ("plot_x", "plot_y")),
     ),
+    mutants=(
+        Mutant("half_even_rounding",
+               "Round half up: a position of exactly .5 plots the next pixel up, "
+               "floor(v + 1/2) (6.5 plots 7); Python's round() rounds half to even (6).",
+               params=lambda p: replace(p, rounding="half_even")
+               if p.rounding != "half_even" else None),
+        Mutant("truncated_rounding",
+               "Round, do not truncate: the pixel is floor(v + 1/2), not floor(v).",
+               params=lambda p: replace(p, rounding="floor") if p.rounding != "floor" else None),
+        Mutant("truncated_rounding",
+               "Round with floor(v + 1/2): (int)(v + 0.5) truncates towards zero and is "
+               "off by one for negative positions.",
+               params=lambda p: replace(p, rounding="toward_zero")),
+        Mutant("swapped_axes",
+               "steps = max(|dx|, |dy|): the line is driven along its longer axis, so one "
+               "increment is 1 (or -1) and the other |slope| <= 1.",
+               params=_swapped_steps),
+        Mutant("sign_error",
+               "x_inc = dx / steps and y_inc = dy / steps keep their signs: a line going "
+               "left or down has negative increments.",
+               params=lambda p: replace(p, x_inc=abs(p.x_inc), y_inc=abs(p.y_inc))
+               if p.x_inc < 0 or p.y_inc < 0 else None),
+    ),
+    explain=_explain,
     prepare=prepare, setup=setup, first=first, step=step, from_row=from_row, row=row,
     result=result, estimate=estimate, weights=weights,
+    point=("plot_x", "plot_y"),
     doc=__doc__ or "",
 )

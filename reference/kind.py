@@ -59,6 +59,27 @@ class Field:
     weight: float = 1.0
     aliases: tuple[str, ...] = ()
     doc: str = ""
+    #: derived values (2x, 2ry²x): graded when the answer has the column, else left out
+    optional: bool = False
+    #: a non-integer exact value may also be written rounded half up (the ellipse's p)
+    rounded_ok: bool = False
+
+
+@dataclass(frozen=True)
+class Mutant:
+    """A recognised mistake, written as a variant of the kind's algorithm.
+
+    A diagnosis is made when the variant reproduces a student's wrong rows: ``params``
+    rebuilds the problem's constants under a wrong convention (half-even rounding, the
+    wrong p0), ``first`` and ``step`` replace the kind's own (an update with the old x).
+    ``message`` is student-facing and states the right rule.
+    """
+
+    code: str
+    message: str
+    params: Callable[[Any], Any] | None = None
+    first: Callable[..., Any] | None = None
+    step: Callable[[Any], Any] | None = None
 
 
 @dataclass(frozen=True)
@@ -90,6 +111,18 @@ class Kind:
     result: Callable[[Any, Sequence[Mapping[str, Value]]], Row]
     estimate: Callable[[Any], int]
     weights: Callable[[Any, Mapping[str, Value]], Mapping[str, float]] | None = None
+    #: the step fields that hold the row's pixel
+    point: tuple[str, str] = ("x", "y")
+    #: the point before row 0 in the table's frame, for tables of current points (x_k, y_k);
+    #: None when rows are positions themselves (DDA)
+    origin: Callable[[Any], tuple[int, int]] | None = None
+    #: setup values read from a table's first row: name -> (region or None, step field)
+    initial: Mapping[str, tuple[int | None, str]] = field(default_factory=dict)
+    #: headings of columns that students write but that are not graded ("p < 0?")
+    ignored: tuple[str, ...] = ()
+    mutants: tuple[Mutant, ...] = ()
+    #: explain(before, after) -> the rule that gives ``after`` with the numbers filled in
+    explain: Callable[[Any, Any], str] | None = None
     doc: str = ""
 
     def field_weights(self, params: Any, row: Mapping[str, Value]) -> dict[str, float]:

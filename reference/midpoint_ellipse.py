@@ -24,7 +24,7 @@ Hearn & Baker's example, rx = 8, ry = 6:
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from fractions import Fraction
 from typing import Any
@@ -34,6 +34,7 @@ from reference.kind import (
     Column,
     Field,
     Kind,
+    Mutant,
     Row,
     SolverError,
     choice,
@@ -130,6 +131,57 @@ def step(s: State) -> State | None:
     return _region2(p, s.k + 1, exact(decision), s.x, s.y)
 
 
+def _variant(mistake: str) -> Callable[[State], State | None]:
+    """A wrong update rule, for the diagnosis of the mistake it names."""
+
+    def step_(s: State) -> State | None:
+        p = s.params
+        if s.region == 1 and 2 * p.ry2 * s.x < 2 * p.rx2 * s.y:
+            x = s.x - 1 if mistake == "old" else s.x
+            y = s.y + (1 if s.p >= 0 else 0) if mistake == "old" else s.y
+            plus = 0 if mistake == "no_term" else p.ry2
+            decision = s.p + 2 * p.ry2 * x + plus - (2 * p.rx2 * y if s.p >= 0 else 0)
+            return _region1(p, s.k + 1, exact(decision), s.x, s.y)
+        if s.y <= 0:
+            return None
+        if s.region == 1:
+            return _region2(p, 0, p.p2_0(s.x, s.y), s.x, s.y)
+        x = s.x - (0 if s.p > 0 else 1) if mistake == "old" else s.x
+        y = s.y + 1 if mistake == "old" else s.y
+        plus = 0 if mistake == "no_term" else p.rx2
+        decision = s.p + plus - 2 * p.rx2 * y + (2 * p.ry2 * x if s.p <= 0 else 0)
+        if mistake == "flipped":
+            return State(p, 2, s.k + 1, exact(s.p + p.rx2 - 2 * p.rx2 * s.y
+                                               + (2 * p.ry2 * s.x if s.p > 0 else 0)),
+                         s.x + 1 if s.p > 0 else s.x, s.y - 1)
+        return _region2(p, s.k + 1, exact(decision), s.x, s.y)
+
+    return step_
+
+
+def _explain(before: State | None, after: State) -> str:
+    p = after.params
+    if before is None:
+        return (f"p1_0 = ry² − rx²·ry + rx²/4 = {p.ry2} − {p.rx2 * p.ry} + {Fraction(p.rx2, 4)}"
+                f" = {after.p}")
+    if after.region == 2 and before.region == 1:
+        return (f"p2_0 = ry²(x + ½)² + rx²(y − 1)² − rx²ry² at ({before.x}, {before.y}) = "
+                f"{after.p}")
+    if after.region == 1:
+        if before.p < 0:
+            return (f"p1_{before.k} = {before.p} < 0: p1_{after.k} = p1_{before.k} + 2ry²x + ry² ="
+                    f" {before.p} + {2 * p.ry2 * before.x} + {p.ry2} = {after.p}")
+        return (f"p1_{before.k} = {before.p} >= 0: p1_{after.k} = p1_{before.k} + 2ry²x − 2rx²y "
+                f"+ ry² = {before.p} + {2 * p.ry2 * before.x} − {2 * p.rx2 * before.y} + "
+                f"{p.ry2} = {after.p}")
+    if before.p > 0:
+        return (f"p2_{before.k} = {before.p} > 0: p2_{after.k} = p2_{before.k} − 2rx²y + rx² = "
+                f"{before.p} − {2 * p.rx2 * before.y} + {p.rx2} = {after.p}")
+    return (f"p2_{before.k} = {before.p} <= 0: p2_{after.k} = p2_{before.k} + 2ry²x − 2rx²y + rx²"
+            f" = {before.p} + {2 * p.ry2 * before.x} − {2 * p.rx2 * before.y} + {p.rx2} = "
+            f"{after.p}")
+
+
 def from_row(p: Params, values: Mapping[str, Any]) -> State:
     return State(p, int(values["region"]), int(values["k"]), exact(values["p"]),
                  exact(values["x"]), exact(values["y"]))
@@ -185,18 +237,22 @@ KIND = Kind(
         },
     },
     setup_fields=(
-        Field("p1_0", "p1_0", aliases=("p10", "p1", "initial p1")),
-        Field("p2_0", "p2_0", aliases=("p20", "p2", "initial p2")),
+        Field("p1_0", "p1_0", rounded_ok=True, aliases=("p10", "p1", "initial p1"),
+              doc="p1_0 = ry² − rx²·ry + rx²/4"),
+        Field("p2_0", "p2_0", rounded_ok=True, aliases=("p20", "p2", "initial p2"),
+              doc="p2_0 = ry²(x + ½)² + rx²(y − 1)² − rx²ry² at the last point of region 1"),
     ),
     step_fields=(
-        Field("region", "region", weight=0, aliases=("reg", "r")),
+        Field("region", "region", weight=0, optional=True, aliases=("reg", "r")),
         Field("k", "k", weight=0, aliases=("step", "iteration", "i")),
-        Field("p", "p_k", aliases=("p_k", "pk", "p1_k", "p2_k", "p1k", "p2k",
+        Field("p", "p_k", rounded_ok=True, aliases=("p_k", "pk", "p1_k", "p2_k", "p1k", "p2k",
                                    "decision parameter")),
         Field("x", "x_{k+1}", aliases=("x_k+1", "xk+1", "next x")),
         Field("y", "y_{k+1}", aliases=("y_k+1", "yk+1", "next y")),
-        Field("two_ry2_x", "2ry²x_{k+1}", aliases=("2ry^2x", "2ry2x", "2ry²x", "2*ry^2*x")),
-        Field("two_rx2_y", "2rx²y_{k+1}", aliases=("2rx^2y", "2rx2y", "2rx²y", "2*rx^2*y")),
+        Field("two_ry2_x", "2ry²x_{k+1}", optional=True,
+              aliases=("2ry^2x", "2ry2x", "2ry²x", "2*ry^2*x")),
+        Field("two_rx2_y", "2rx²y_{k+1}", optional=True,
+              aliases=("2rx^2y", "2rx2y", "2rx²y", "2*rx^2*y")),
     ),
     result_fields=(Field("pixels", "pixels"),),
     columns=(
@@ -207,7 +263,24 @@ KIND = Kind(
         Column("2ry²x_{k+1}", ("two_ry2_x",)),
         Column("2rx²y_{k+1}", ("two_rx2_y",)),
     ),
+    mutants=(
+        Mutant("missing_term",
+               "Each update ends with a constant term: + ry² in region 1 "
+               "(p1 += 2ry²x (− 2rx²y) + ry²), + rx² in region 2.", step=_variant("no_term")),
+        Mutant("old_coordinate_in_update",
+               "The updates use the new point: p1_{k+1} = p1_k + 2ry²x_{k+1} (− 2rx²y_{k+1}) "
+               "+ ry², with x_{k+1} = x_k + 1.", step=_variant("old")),
+        Mutant("sign_error",
+               "In region 2, p2 > 0 keeps x (the midpoint is outside) and p2 <= 0 moves x "
+               "one step right.", step=_variant("flipped")),
+        Mutant("wrong_p0", "p1_0 = ry² − rx²·ry + rx²/4: the rx²/4 term is part of it.",
+               first=lambda p, setup=None: _region1(p, 0, p.ry2 - p.rx2 * p.ry, 0, p.ry)),
+    ),
+    explain=_explain,
     prepare=prepare, setup=setup, first=first, step=step, from_row=from_row, row=row,
     result=result, estimate=estimate, weights=weights,
+    origin=lambda p: (0, p.ry),
+    initial={"p1_0": (1, "p"), "p2_0": (2, "p")},
+    ignored=("condition", "p<0", "p1<0", "p2>0", "update"),
     doc=__doc__ or "",
 )
