@@ -877,7 +877,10 @@ class _TableReader(_Reader):
         # Only a cell with a letter and no '=' can be a heading: worked cells are not.
         matches = [self.match(text) if _LETTER_RE.search(text) and "=" not in text else None
                    for _, text in cells]
-        if _is_heading(matches):
+        # A data row that happens to hold the words "x" and "y" is still data.
+        values = sum(1 for _, text in nonblank if self._reads_as_value(text))
+        heads = sum(1 for m in matches if m is not None and m.role in ("field", "point"))
+        if _is_heading(matches) and values < heads:
             self.start_table(line, cells)
             return True
         if len(nonblank) == 1 and not self._reads_as_value(first):

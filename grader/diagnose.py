@@ -105,7 +105,7 @@ def _rebuild(kind: Kind, params: Any, values: dict[str, Any], fallback: Any) -> 
     merged = dict(kind.row(fallback)) if fallback is not None else {}
     merged.update({k: v for k, v in values.items() if v is not None})
     try:
-        return kind.from_row(params, merged)
+        return kind.from_row(params, merged, fallback)
     except (TypeError, ValueError, KeyError, ArithmeticError):
         return fallback
 

@@ -235,7 +235,7 @@ def _state(kind: Kind, params: Any, values: Mapping[str, Any], fallback: Any) ->
     else:
         merged = dict(values)
     try:
-        return kind.from_row(params, merged)
+        return kind.from_row(params, merged, fallback)
     except (TypeError, ValueError, KeyError, ArithmeticError):
         return fallback
 

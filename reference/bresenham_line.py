@@ -111,7 +111,7 @@ def step(s: State) -> State | None:
     return _decide(p, s.k + 1, decision, s.x, s.y)
 
 
-def from_row(p: Params, values: Mapping[str, Any]) -> State:
+def from_row(p: Params, values: Mapping[str, Any], like: State | None = None) -> State:
     return State(p, int(values["k"]), exact(values["p"]), exact(values["x"]), exact(values["y"]))
 
 

@@ -90,7 +90,7 @@ def step(s: State) -> State | None:
     return State(s.params, s.k + 1, exact(s.x + s.params.x_inc), exact(s.y + s.params.y_inc))
 
 
-def from_row(p: Params, values: Mapping[str, Any]) -> State:
+def from_row(p: Params, values: Mapping[str, Any], like: State | None = None) -> State:
     return State(p, int(values["k"]), exact(values["x"]), exact(values["y"]))
 
 

@@ -12,7 +12,9 @@ A kind is one algorithm of the course, defined in one module of this package:
 * ``step(state) -> state | None``: the next row's state, or None when the algorithm stops.
   It is pure and callable from any valid state, including one rebuilt from a student's
   row by ``from_row``.
-* ``from_row(params, row) -> state``: a state rebuilt from a table row's values.
+* ``from_row(params, row, like=None) -> state``: a state rebuilt from a table row's
+  values. ``like`` is the state the algorithm expected at that row: what a row does not
+  show (a fill's stack, the points before a transformation) is taken from it.
 * ``row(state) -> dict``: the step-table fields of a state.
 * ``result(params, rows) -> dict``: the final answer (pixels with symmetry and
   translation) from a list of rows, the reference's or a student's.
@@ -63,6 +65,9 @@ class Field:
     optional: bool = False
     #: a non-integer exact value may also be written rounded half up (the ellipse's p)
     rounded_ok: bool = False
+    #: what a cell holds: number | text (a point's name) | bool (yes/no) | point
+    #: | matrix (rows of numbers) | pixels (a set of points) | points (name -> coordinates)
+    type: str = "number"
 
 
 @dataclass(frozen=True)
@@ -106,7 +111,7 @@ class Kind:
     setup: Callable[[Any, Sequence[Mapping[str, Value]]], Row]
     first: Callable[..., Any]
     step: Callable[[Any], Any]
-    from_row: Callable[[Any, Mapping[str, Value]], Any]
+    from_row: Callable[..., Any]
     row: Callable[[Any], Row]
     result: Callable[[Any, Sequence[Mapping[str, Value]]], Row]
     estimate: Callable[[Any], int]
@@ -121,6 +126,9 @@ class Kind:
     #: headings of columns that students write but that are not graded ("p < 0?")
     ignored: tuple[str, ...] = ()
     mutants: tuple[Mutant, ...] = ()
+    #: steps_graded(params) -> False when only the result is marked (a fill's visit order
+    #: with ``grade_order: false``)
+    steps_graded: Callable[[Any], bool] | None = None
     #: explain(before, after) -> the rule that gives ``after`` with the numbers filled in
     explain: Callable[[Any, Any], str] | None = None
     doc: str = ""

@@ -182,7 +182,7 @@ def _explain(before: State | None, after: State) -> str:
             f"{after.p}")
 
 
-def from_row(p: Params, values: Mapping[str, Any]) -> State:
+def from_row(p: Params, values: Mapping[str, Any], like: State | None = None) -> State:
     return State(p, int(values["region"]), int(values["k"]), exact(values["p"]),
                  exact(values["x"]), exact(values["y"]))
 

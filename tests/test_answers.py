@@ -1067,3 +1067,10 @@ def test_a_column_of_symmetric_points_is_the_result() -> None:
     answer = answer_from_bytes(text.encode(), source="a.csv", problem=problem(Q15A))
     assert answer.result == {"pixels": ((0, 8), (0, -8), (8, 0), (1, 8), (-1, 8))}
     assert answer.warnings == ()
+
+
+def test_a_data_row_holding_the_words_x_and_y_is_not_a_heading() -> None:
+    text = "k,p,x,y,notes\n0,6,21,11,hi\n1,2,22,12,x,y,z\n2,-2,23,12\n"
+    answer = answer_from_bytes(text.encode(), source="a.csv", problem=problem(Q13B))
+    assert [row.value("p") for row in answer.rows] == [6, 2, -2]
+    assert any("line 3 has 7 cells" in str(i) for i in answer.issues)
