@@ -495,6 +495,9 @@ def _problem_with(value: Any, want: str) -> str | None:
         return f"expected a number, not a point {format_value(value)}"
     if isinstance(value, bool):  # kept for a yes/no field; never a step number or region
         return f"expected a number, not {format_value(value)}" if want != "number" else None
+    if want == "bool":
+        return None if isinstance(value, bool) or value in (0, 1) else \
+            f"expected yes or no (TRUE/FALSE), not {format_value(value)}"
     if want == "k" and not isinstance(value, int):
         return f"a step number is a whole number, not {format_value(value)}"
     if want == "region" and value not in (1, 2):
@@ -502,8 +505,15 @@ def _problem_with(value: Any, want: str) -> str | None:
     return None
 
 
-def _want(name: str) -> str:
-    return "k" if name == "k" else "region" if name == "region" else "number"
+def _want(name: str, kind: Kind | None = None) -> str:
+    """How a field's cells are read: a step number, a region, text, a yes/no, a number."""
+    if name in ("k", "region"):
+        return name
+    if kind is not None:
+        for f in (*kind.step_fields, *kind.setup_fields, *kind.result_fields):
+            if f.name == name and f.type in ("text", "bool"):
+                return f.type
+    return "number"
 
 
 def _normal(value: Fraction) -> int | Fraction:
@@ -535,9 +545,15 @@ class _Reader:
         self.setup: dict[str, Cell] = {}
         self.setup_lines: dict[str, int | None] = {}
         self.pixels: list[tuple[int, int]] = []
+        self.results: dict[str, Any] = {}      # result values other than pixels
+        self.matrices: dict[int, tuple[tuple[Any, ...], ...]] = {}  # step -> its matrix
         self.layout: str | None = None
         self.last_region: int | None = None
         self.names = tuple(f.name for f in self.kind.step_fields)
+        # result values a `name,value` line may give (crossings, inside, winding_number)
+        self.result_names = {normalize_heading(h): f for f in self.kind.result_fields
+                             for h in (f.name, f.heading, *f.aliases)
+                             if f.type not in ("pixels", "points", "matrix")}
 
     # --- cells
 
@@ -547,8 +563,10 @@ class _Reader:
         if not text:
             return Cell(None, "", line, column)
         error = self.flagged.get((line or 0, column or 0)) if self.flagged else None
+        if error is None and want == "text":
+            return Cell(text.strip(), text, line, column)  # a name: kept as written
         if error is None:
-            if want != "point" and want != "region" and _INT_RE.fullmatch(text):
+            if want not in ("point", "region", "bool") and _INT_RE.fullmatch(text):
                 value = int(text)  # most cells: a plain integer
                 return Cell(value, text, line, column, parts=(value,))
             value, parts, error = self._reading(text, want)
@@ -570,7 +588,10 @@ class _Reader:
                 if isinstance(parsed, CellError):
                     hit = (None, (), parsed.message)
                 else:
-                    hit = (parsed.value, parsed.parts, _problem_with(parsed.value, want))
+                    value = parsed.value
+                    if want == "bool" and value in (0, 1) and not isinstance(value, bool):
+                        value = bool(value)  # 1 / 0 for yes / no
+                    hit = (value, parsed.parts, _problem_with(value, want))
             if len(self.readings) < _CACHE_LIMIT:
                 self.readings[key] = hit
         return hit
@@ -670,15 +691,44 @@ class _Reader:
             return
         self.pixels.append(value)
 
+    def _with_matrices(self, rows: list[AnswerRow]) -> list[AnswerRow]:
+        """Each step's matrix (a `matrices` entry or a `matrix N` table) on the first row
+        of that step, where the kind has a ``matrix`` field."""
+        if not self.matrices or "matrix" not in self.names:
+            return rows
+        out, seen = [], set()
+        for row in rows:
+            step = row.value("step")
+            if step in self.matrices and step not in seen:
+                seen.add(step)
+                cells = dict(row.cells)
+                matrix = self.matrices[step]
+                cells["matrix"] = Cell(matrix, "", row.line)
+                row = AnswerRow(cells, row.line, row.current)
+            out.append(row)
+        for step in sorted(set(self.matrices) - seen):
+            self.sink.warn(f"the matrix of step {step} has no rows of that step; ignored")
+        self.fields.add("matrix")
+        return out
+
+    def add_result(self, name: str, value: Any, where: str) -> None:
+        if name in self.results:
+            self.sink.warn(f"{where}: {name} is given twice; the first is kept")
+            return
+        self.results[name] = value
+
     def answer(self, problem_id: str | None = None) -> Answer:
         if self.held is not None:
             self._flush(None)
+        rows = self._with_matrices(self.rows)
         fields = tuple(f.name for f in self.kind.step_fields if f.name in self.fields)
+        result = {"pixels": tuple(self.pixels)} if self.pixels else {}
+        result.update(self.results)
         return Answer(
             source=self.source,
-            rows=tuple(self.rows),
+            rows=tuple(rows),
             setup=dict(self.setup),
-            result={"pixels": tuple(self.pixels)} if self.pixels else {},
+            result=result,
             fields=fields,
             problem=problem_id,
             layout=self.layout or "next",
@@ -758,7 +808,8 @@ class _Table:
     split: tuple[int, int] | None = None            # positions of separate x, y columns
     order: tuple[str, ...] = ()                     # a row's fields, in the kind's order
 
-    def make_plan(self, point: tuple[str, str], names: tuple[str, ...], regions: bool) -> None:
+    def make_plan(self, point: tuple[str, str], names: tuple[str, ...], regions: bool,
+                  kind: Kind | None = None) -> None:
         """What to read from each position of a data row, worked out once per table."""
         plan = []
         for i, spec in enumerate(self.specs):
@@ -766,7 +817,7 @@ class _Table:
                 continue
             role, what = spec
             if role == "field":
-                plan.append((i, role, what, what, _want(what)))
+                plan.append((i, role, what, what, _want(what, kind)))
             elif role == "point":
                 plan.append((i, role, what, f"{point[0]}, {point[1]}", "point"))
             elif role == "result":
@@ -797,6 +848,11 @@ class _TableReader(_Reader):
         self.matches: dict[str, HeadingMatch] = {}
         self.last_line = 0
         self.resumable = False  # the last row read was a table's data row
+        self.wants_matrices = "matrix" in self.names or any(
+            f.type == "matrix" for f in self.kind.result_fields)
+        self.matrix_target: int | str = 0
+        self.matrix_rows: list[tuple[Any, ...]] = []
+        self.matrix_line = 0
 
     def match(self, text: str) -> HeadingMatch:
         hit = self.matches.get(text)
@@ -818,6 +874,8 @@ class _TableReader(_Reader):
         """Read one row; False once the row limit is reached (stop reading)."""
         nonblank = [(col, text) for col, text in cells if text]
         if not nonblank:
+            if self.state == "matrix":
+                self.end_matrix()
             if self.state != "outside":
                 self.state = "outside"
             return True
@@ -830,6 +888,11 @@ class _TableReader(_Reader):
             if wordy and self.special(line, cells, nonblank, in_table=True):
                 return True
             return self.data_row(line, cells, nonblank)
+        if self.state == "matrix":
+            if not wordy or all(self._reads_as_value(t) for _, t in nonblank):
+                self.matrix_row(line, nonblank)
+                return True
+            self.end_matrix()
         if self.state == "pixels":
             if wordy and all(normalize_heading(t) in _AXIS_HEADINGS for _, t in nonblank):
                 return True  # the x, y headings of a pixels table
@@ -864,6 +927,13 @@ class _TableReader(_Reader):
         """A row that is not data: inline pixels, a pixels heading, a step-table heading
         or a title. Reads it and says True; else False."""
         first_col, first = nonblank[0]
+        target = _matrix_title(first) if len(nonblank) == 1 and self.wants_matrices else None
+        if target is not None:
+            if self.state == "matrix":
+                self.end_matrix()
+            self.state, self.resumable = "matrix", False
+            self.matrix_target, self.matrix_rows, self.matrix_line = target, [], line
+            return True
         inline = _INLINE_PIXELS_RE.fullmatch(first)
         if inline and (inline.group(1).strip() or len(nonblank) > 1):
             self.state, self.resumable = "outside", False
@@ -906,6 +976,13 @@ class _TableReader(_Reader):
     def setup_row(self, line: int, nonblank: list[tuple[int, str]]) -> bool:
         """``name,value`` or a single cell ``name = value``; True when it is one."""
         column, first = nonblank[0]
+        result = self.result_names.get(normalize_heading(first.rstrip("=: ")))
+        if result is not None and len(nonblank) >= 2:
+            col, text = nonblank[1]
+            cell = self.cell(text, line, col, result.name, _want(result.name, self.kind))
+            if cell.value is not None:
+                self.add_result(result.name, cell.value, f"line {line}")
+            return True
         name = self.lookup.setup.get(normalize_heading(first.rstrip("=: ")))
         if len(nonblank) >= 2 or name is not None:
             if name is None:
@@ -989,7 +1066,7 @@ class _TableReader(_Reader):
         has_current = ("point", "current") in kinds_of or ("axis", 0) in kinds_of
         width = max(i + 1 for i, (_, text) in enumerate(cells) if text)
         table = _Table(line, width, [c for c, _ in cells], specs)
-        table.make_plan(kind.point, self.names, self.lookup.regions)
+        table.make_plan(kind.point, self.names, self.lookup.regions, kind)
         table.undecided = ("point", "origin") in kinds_of
         table.shift = has_current and not has_next
         if not table.undecided:
@@ -1104,7 +1181,7 @@ class _TableReader(_Reader):
         self._layout(place == "next", place == "current")
         table.specs = [("point", place) if spec == ("point", "origin") else spec
                        for spec in table.specs]
-        table.make_plan(self.kind.point, self.names, self.lookup.regions)
+        table.make_plan(self.kind.point, self.names, self.lookup.regions, self.kind)
 
     def _region(self, table: _Table, values: dict[str, Cell | None], region: Cell | None,
                 line: int) -> None:
@@ -1123,6 +1200,29 @@ class _TableReader(_Reader):
         if k_value is not None:
             table.last_k = k_value
         values["region"] = region
+
+    # --- matrices: a title row `matrix 1` (or `M2`, `composite`), then rows of numbers
+
+    def matrix_row(self, line: int, nonblank: list[tuple[int, str]]) -> None:
+        row = []
+        for column, text in nonblank:
+            cell = self.cell(text, line, column, "matrix", "number")
+            row.append(cell.value)
+        self.matrix_rows.append(tuple(row))
+
+    def end_matrix(self) -> None:
+        self.state = "outside"
+        rows = tuple(self.matrix_rows)
+        if not rows:
+            return
+        if len({len(r) for r in rows}) != 1:
+            self.sink.issue(f"the matrix under line {self.matrix_line} has rows of different "
+                            "lengths", self.matrix_line)
+            return
+        if self.matrix_target == "composite":
+            self.add_result("composite", rows, f"line {self.matrix_line}")
+        else:
+            self.matrices.setdefault(self.matrix_target, rows)
 
     # --- pixels
 
@@ -1157,16 +1257,35 @@ class _TableReader(_Reader):
     # --- the end
 
     def finish(self) -> Answer:
+        if self.state == "matrix":
+            self.end_matrix()
         names = ", ".join(f.name for f in self.kind.step_fields)
         if self.heading_line is None:
-            if not self.setup and not self.pixels:
+            if not self.setup and not self.pixels and not self.results:
                 raise AnswerError(f"no step table found: no row of headings such as {names} "
                                   f"(the fields of a {self.kind.name} table)", source=self.source)
             self.sink.warn("no step table found; only the setup values and pixels are read")
-        elif not self.rows and self.held is None and not self.setup and not self.pixels:
+        elif not self.rows and self.held is None and not self.setup and not self.pixels \
+                and not self.results:
             raise AnswerError("the table has headings but no rows", source=self.source,
                               line=self.heading_line)
         return self.answer()
+
+
+_MATRIX_TITLE_RE = re.compile(
+    r"(?:(?:step|operation)\s*(\d+)\s*(?:matrix|m)|(?:matrix|m)\s*[_(]?\s*(\d+)\s*\)?"
+    r"|(composite)(?:\s*matrix)?)\s*:?", re.I)
+
+
+def _matrix_title(text: str) -> int | str | None:
+    """The step a matrix title names (`matrix 1`, `M2`, `step 3 matrix`), "composite",
+    or None."""
+    m = _MATRIX_TITLE_RE.fullmatch(text.strip())
+    if m is None:
+        return None
+    if m.group(3):
+        return "composite"
+    return int(m.group(1) or m.group(2))
 
 
 def _is_heading(matches: list[HeadingMatch | None]) -> bool:
@@ -1399,7 +1518,7 @@ def _read_json(data: bytes, encoding: str, source: str, problem: Problem) -> Ans
     return answer_from_document(doc, source=source, problem=problem)
 
 
-_JSON_KEYS = ("problem", "kind", "setup", "steps", "result", "title", "student")
+_JSON_KEYS = ("problem", "kind", "setup", "steps", "matrices", "result", "title", "student")
 _KEY_RE = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
 
 
@@ -1447,8 +1566,10 @@ class _JsonReader(_Reader):
             self.sink.issue(f"steps: must be a list of steps, not {_json_type(steps)}")
         else:
             self.read_steps(steps)
+        self.read_matrices(doc.get("matrices"))
         self.read_result(doc.get("result"))
-        if not self.rows and self.held is None and not self.setup and not self.pixels:
+        if not self.rows and self.held is None and not self.setup and not self.pixels \
+                and not self.results:
             raise AnswerError("the answer has no steps, setup values or pixels",
                               source=self.source)
         return self.answer(problem_id)
@@ -1554,7 +1675,7 @@ class _JsonReader(_Reader):
                 if role == "field" and what == "region":
                     region = self.value(raw, key_label, "region")
                 elif role == "field" and what not in values:
-                    values[what] = self.value(raw, key_label, _want(what))
+                    values[what] = self.value(raw, key_label, _want(what, kind))
                 elif role == "point":
                     place = place_of[what]
                     if place != "extra" and place not in pairs:
@@ -1613,16 +1734,78 @@ class _JsonReader(_Reader):
             state["last_k"] = k_value
         values["region"] = region
 
+    def matrix(self, raw: Any, label: str) -> tuple[tuple[Any, ...], ...] | None:
+        """A matrix written as a list of rows of numbers (or cell-grammar strings)."""
+        if not isinstance(raw, list) or not raw or not all(isinstance(r, list) for r in raw):
+            self.sink.issue(f"{label}: a matrix is a list of rows, each a list of numbers")
+            return None
+        if len({len(r) for r in raw}) != 1:
+            self.sink.issue(f"{label}: the matrix's rows have different lengths")
+            return None
+        rows = []
+        for i, r in enumerate(raw):
+            cells = [self.value(v, f"{label}[{i}][{j}]", "number") for j, v in enumerate(r)]
+            rows.append(tuple(c.value for c in cells))
+        return tuple(rows)
+
+    def read_matrices(self, matrices: Any) -> None:
+        if matrices is None:
+            return
+        if not isinstance(matrices, dict) or "matrix" not in self.names:
+            self.sink.warn(f"matrices: not part of a {self.kind.name} answer; ignored")
+            return
+        for key, raw in matrices.items():
+            try:
+                step = int(str(key))
+            except ValueError:
+                self.sink.issue(f"matrices: {key!r} is not a step number")
+                continue
+            matrix = self.matrix(raw, _path("matrices", key))
+            if matrix is not None:
+                self.matrices[step] = matrix
+        if self.matrices:
+            self.rows = self._with_matrices(self.rows)
+            self.matrices = {}
+
+    def read_result_field(self, spec: Any, raw: Any) -> None:
+        label = _path("result", spec.name)
+        if spec.type == "matrix":
+            value = self.matrix(raw, label)
+        elif spec.type == "points":
+            if not isinstance(raw, dict):
+                self.sink.issue(f"{label}: expected an object of name: [x, y]")
+                return
+            value = {}
+            for name, coords in raw.items():
+                if not isinstance(coords, list) or not coords:
+                    self.sink.issue(f"{_path(label, name)}: expected a list of coordinates")
+                    continue
+                cells = [self.value(c, f"{_path(label, name)}[{i}]", "number")
+                         for i, c in enumerate(coords)]
+                value[str(name)] = tuple(c.value for c in cells)
+        else:
+            cell = self.value(raw, label, _want(spec.name, self.kind))
+            value = cell.value
+        if value is not None:
+            self.add_result(spec.name, value, label)
+
     def read_result(self, result: Any) -> None:
         if result is None:
             return
         if not isinstance(result, dict):
             self.sink.issue(f"result: must be an object, not {_json_type(result)}")
             return
-        for key in result:
-            if key != "pixels":
+        specs = {normalize_heading(h): f for f in self.kind.result_fields
+                 for h in (f.name, f.heading, *f.aliases) if f.type != "pixels"}
+        for key, raw in result.items():
+            if key == "pixels":
+                continue
+            spec = specs.get(normalize_heading(str(key)))
+            if spec is None:
                 self.sink.warn(f"result key {key!r} is not part of a {self.kind.name} answer; "
                                "ignored")
+            elif raw is not None:
+                self.read_result_field(spec, raw)
         pixels = result.get("pixels")
         if pixels is None:
             return

@@ -50,6 +50,7 @@ class FieldVerdict:
     predicted: Any = None  # what follow-through expected from the student's previous row
     text: str = ""         # what the student wrote, as written
     error: str | None = None
+    partial: Fraction | None = None  # a wrong matrix's share of right entries
 
     @property
     def ok(self) -> bool:
@@ -87,12 +88,43 @@ class Diagnosis:
 
 
 @dataclass(frozen=True)
-class ResultVerdict:
-    expected: tuple[tuple[int, int], ...]
-    got: tuple[tuple[int, int], ...]
-    derived: bool                # taken from the answer's own rows
+class ResultField:
+    """One value of the result: the final pixels, points, a matrix, a verdict."""
+
+    name: str
+    type: str
+    expected: Any
+    got: Any
     credit: Fraction
-    name: str = "pixels"
+    derived: bool                # taken from the answer's own rows
+
+
+@dataclass(frozen=True)
+class ResultVerdict:
+    fields: Mapping[str, ResultField]
+    credit: Fraction
+
+    @property
+    def pixels(self) -> ResultField | None:
+        return self.fields.get("pixels")
+
+    # The pixels' view, which most kinds' results are.
+    @property
+    def expected(self) -> tuple[tuple[int, int], ...]:
+        f = self.pixels
+        return tuple(sorted({tuple(p) for p in f.expected})) if f else ()
+
+    @property
+    def got(self) -> tuple[tuple[int, int], ...]:
+        f = self.pixels
+        if f is None or f.got is None:
+            return ()
+        return tuple(sorted({tuple(p) for p in f.got
+                             if all(isinstance(c, int) and not isinstance(c, bool) for c in p)}))
+
+    @property
+    def derived(self) -> bool:
+        return all(f.derived for f in self.fields.values())
 
 
 @dataclass(frozen=True)
@@ -122,13 +154,17 @@ class GradeResult:
 # --- comparing values --------------------------------------------------------------------
 
 def _number(v: Any) -> Fraction | float | None:
-    if isinstance(v, bool) or v is None:
+    if isinstance(v, bool) or v is None or isinstance(v, str):
         return None
     if isinstance(v, (int, Fraction)):
         return Fraction(v)
-    if isinstance(v, float) and math.isfinite(v):
-        return v
-    return None
+    if isinstance(v, float):
+        return v if math.isfinite(v) else None
+    try:  # an exact irrational (a surd) is compared by its value
+        value = float(v)
+    except (TypeError, ValueError):
+        return None
+    return value if math.isfinite(value) else None
 
 
 def same(got: Any, expected: Any, tolerance: Tolerance, *, rounded_ok: bool = False,
@@ -150,6 +186,9 @@ def same(got: Any, expected: Any, tolerance: Tolerance, *, rounded_ok: bool = Fa
                 and all(same(g, e, tolerance) for g, e in zip(got, expected)))
     if isinstance(expected, bool) or isinstance(got, bool):
         return got is expected
+    if isinstance(expected, str) or isinstance(got, str):
+        return isinstance(got, str) and isinstance(expected, str) and \
+            got.strip().casefold() == expected.strip().casefold()
     g, e = _number(got), _number(expected)
     if g is None or e is None:
         return got == expected
@@ -199,7 +238,10 @@ def _compare_field(problem: Problem, name: str, got_cell: Any, expected: Any,
         status = "carried"
     else:
         status = "wrong"
-    return FieldVerdict(name, expected, got, status, weight, predicted, text)
+    partial = None
+    if status == "wrong" and spec.type == "matrix" and expected is not None:
+        partial = _matrix_credit(got, expected, tol)  # entry by entry
+    return FieldVerdict(name, expected, got, status, weight, predicted, text, partial=partial)
 
 
 def _row_status(verdicts: Mapping[str, FieldVerdict]) -> str:
@@ -221,7 +263,8 @@ def _credit(verdicts: Mapping[str, FieldVerdict], follow_through: float) -> Frac
     if total == 0:
         return Fraction(0)
     earned = sum(Fraction(v.weight) * (1 if v.status == "correct" else
-                                       Fraction(follow_through) if v.status == "carried" else 0)
+                                       Fraction(follow_through) if v.status == "carried" else
+                                       v.partial or 0)
                  for v in weighted)
     return earned / total
 
@@ -429,27 +472,78 @@ def _unpaired(fields: Mapping[str, FieldVerdict], predicted_state: Any, path_end
 
 
 def _result_verdict(problem: Problem, answer: Answer) -> ResultVerdict | None:
-    expected = problem.trace.result.get("pixels")
-    if expected is None:
+    """The result part, always strict: each result value the answer gives, or else derives
+    from its own rows, against the reference's."""
+    kind, expected = problem.definition, problem.trace.result
+    if not expected:
         return None
-    expected_set = {tuple(p) for p in expected}
-    if "pixels" in answer.result:
-        got = [tuple(p) for p in answer.result["pixels"]]
-        derived = False
-    elif not answer.rows:
-        got, derived = [], True
-    else:
-        rows = [row.values() for row in answer.rows]
+    derived: Mapping[str, Any] = {}
+    if answer.rows:
         try:
-            derived_result = problem.definition.result(problem.trace.params, rows)
-            got = [tuple(p) for p in derived_result["pixels"]]
-        except (TypeError, ValueError, KeyError, ArithmeticError):
-            got = []
-        derived = True
-    got_set = {p for p in got if all(isinstance(c, int) and not isinstance(c, bool) for c in p)}
-    union = expected_set | got_set
-    credit = Fraction(len(expected_set & got_set), len(union)) if union else Fraction(1)
-    return ResultVerdict(tuple(sorted(expected_set)), tuple(sorted(got_set)), derived, credit)
+            derived = kind.result(problem.trace.params, [row.values() for row in answer.rows])
+        except (TypeError, ValueError, KeyError, AttributeError, ArithmeticError):
+            derived = {}
+    types = {f.name: f.type for f in kind.result_fields}
+    fields: dict[str, ResultField] = {}
+    for name, want in expected.items():
+        if name in answer.result:
+            got, from_rows = answer.result[name], False
+        elif derived.get(name) is not None and answer.rows:
+            got, from_rows = derived[name], True
+        else:
+            continue
+        credit = _result_credit(types.get(name, "number"), got, want, problem.tolerance)
+        fields[name] = ResultField(name, types.get(name, "number"), want, got, credit, from_rows)
+    if not fields:  # nothing given and nothing to derive it from
+        name = next(iter(expected))
+        fields[name] = ResultField(name, types.get(name, "number"), expected[name], None,
+                                   Fraction(0), True)
+    credit = sum((f.credit for f in fields.values()), Fraction(0)) / len(fields)
+    return ResultVerdict(fields, credit)
+
+
+def _result_credit(kind: str, got: Any, expected: Any, tolerance: Tolerance) -> Fraction:
+    """How much of a result value is right: pixels as a set (|A∩B| / |A∪B|), named points
+    one by one, matrices entry by entry, anything else all or nothing."""
+    if got is None:
+        return Fraction(0)
+    if kind == "pixels":
+        want = {tuple(p) for p in expected}
+        have = {tuple(p) for p in got
+                if all(isinstance(c, int) and not isinstance(c, bool) for c in p)}
+        union = want | have
+        return Fraction(len(want & have), len(union)) if union else Fraction(1)
+    if kind == "points":
+        if not isinstance(got, Mapping):
+            return Fraction(0)
+        names = {_name(n) for n in expected} | {_name(n) for n in got}
+        mine = {_name(n): v for n, v in got.items()}
+        right = sum(1 for n, v in expected.items()
+                    if same(_coords(mine.get(_name(n))), tuple(v), tolerance))
+        return Fraction(right, len(names)) if names else Fraction(1)
+    if kind == "matrix":
+        return _matrix_credit(got, expected, tolerance)
+    return Fraction(1) if same(got, expected, tolerance) else Fraction(0)
+
+
+def _matrix_credit(got: Any, expected: Any, tolerance: Tolerance) -> Fraction:
+    rows_e = [tuple(r) for r in expected]
+    try:
+        rows_g = [tuple(r) for r in got]
+    except TypeError:
+        return Fraction(0)
+    if len(rows_g) != len(rows_e) or any(len(a) != len(b) for a, b in zip(rows_g, rows_e)):
+        return Fraction(0)
+    entries = [(g, e) for a, b in zip(rows_g, rows_e) for g, e in zip(a, b)]
+    return Fraction(sum(1 for g, e in entries if same(g, e, tolerance)), len(entries))
+
+
+def _name(name: Any) -> str:
+    return str(name).strip().rstrip("'′").casefold()
+
+
+def _coords(value: Any) -> Any:
+    return tuple(value) if isinstance(value, (list, tuple)) else value
 
 
 def _parts(problem: Problem, setup: Mapping[str, FieldVerdict], steps: Sequence[StepVerdict],
@@ -463,6 +557,9 @@ def _parts(problem: Problem, setup: Mapping[str, FieldVerdict], steps: Sequence[
     else:
         credits["setup"] = None
     n_ref = len(problem.trace.rows)
+    kind = problem.definition
+    if kind.steps_graded is not None and not kind.steps_graded(problem.trace.params):
+        n_ref = 0
     if n_ref:
         earned = sum((s.credit for s in steps if s.reference is not None), Fraction(0))
         extra = sum(1 for s in steps if s.status == "extra")
@@ -479,7 +576,7 @@ def _parts(problem: Problem, setup: Mapping[str, FieldVerdict], steps: Sequence[
     for name, credit in credits.items():
         if credit is None or graded_share == 0:
             note = {"setup": "no setup values given (not graded)",
-                    "steps": "the reference has no steps",
+                    "steps": "the steps are not graded for this problem",
                     "result": "no result to grade"}[name]
             parts[name] = Part(Fraction(0), Fraction(0), False, note)
             continue

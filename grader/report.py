@@ -82,11 +82,12 @@ def result_document(result: GradeResult) -> dict[str, Any]:
         "setup": {name: _field_doc(v) for name, v in result.setup.items()},
         "steps": steps,
         "result": None if result.result is None else {
-            "name": result.result.name,
-            "expected": to_jsonable(result.result.expected),
-            "got": to_jsonable(result.result.got),
-            "derived": result.result.derived,
             "credit": _number(result.result.credit),
+            "derived": result.result.derived,
+            "fields": {name: {"expected": to_jsonable(_plain(f.expected)),
+                              "got": to_jsonable(_plain(f.got)), "credit": _number(f.credit),
+                              "derived": f.derived}
+                       for name, f in result.result.fields.items()},
         },
         "diagnoses": [{"code": d.code, "message": d.message, "rows": list(d.rows)}
                       for d in result.diagnoses],
@@ -96,6 +97,13 @@ def result_document(result: GradeResult) -> dict[str, Any]:
         "issues": [str(i) for i in result.answer.issues],
     }
     return doc
+
+
+def _plain(value: Any) -> Any:
+    """Result values for JSON: pixel sets sorted, so the output is the same every run."""
+    if isinstance(value, (set, frozenset)):
+        return sorted(value)
+    return value
 
 
 def _first_mistake_row(result: GradeResult) -> dict[str, Any] | None:
@@ -152,6 +160,31 @@ def _cell_text(step: StepVerdict, names: Sequence[str]) -> tuple[str, str]:
     return text, worst
 
 
+def result_lines(result: GradeResult) -> list[str]:
+    """One line per result value: what was expected, what the answer has, the credit."""
+    lines = []
+    for name, f in (result.result.fields.items() if result.result else ()):
+        source = "from your rows" if f.derived else "as you gave it"
+        if f.type == "pixels":
+            expected = {tuple(p) for p in f.expected}
+            got = {tuple(p) for p in (f.got or ())}
+            lines.append(f"pixels ({source}): {len(got)}, {len(expected & got)} of the "
+                         f"{len(expected)} expected, {len(got - expected)} not expected "
+                         f"(overlap {float(f.credit):.2f})")
+        elif f.type == "points":
+            shown = ", ".join(f"{n} {_join(list(v))}" for n, v in (f.got or {}).items())
+            lines.append(f"points ({source}): {shown or 'none'} "
+                         f"({score_text(f.credit * 100)}% right)")
+        elif f.type == "matrix":
+            lines.append(f"{name} ({source}): {score_text(f.credit * 100)}% of the entries "
+                         "right")
+        else:
+            mark = SYMBOL["correct"] if f.credit == 1 else SYMBOL["wrong"]
+            wanted = "" if f.credit == 1 else f" [{format_value(f.expected)}]"
+            lines.append(f"{name} ({source}): {format_value(f.got)} {mark}{wanted}")
+    return lines
+
+
 def _join(values: Sequence[Any]) -> str:
     if len(values) == 1:
         return format_value(values[0]) if values[0] is not None else "—"
@@ -203,12 +236,8 @@ def render_terminal(result: GradeResult, *, colour: bool = False) -> str:
     if not body:
         lines.append("(no rows)")
     if result.result is not None:
-        r = result.result
-        right = len(set(r.expected) & set(r.got))
-        source = "from your rows" if r.derived else "as you gave them"
-        lines += ["", f"result ({source}): {len(r.got)} pixels, {right} of the "
-                      f"{len(r.expected)} expected, {len(set(r.got) - set(r.expected))} not "
-                      f"expected (overlap {float(r.credit):.2f})"]
+        lines.append("")
+        lines += [f"result: {line}" for line in result_lines(result)]
     if result.diagnoses:
         lines += ["", "diagnoses:"]
         for d in result.diagnoses:
@@ -261,9 +290,10 @@ def result_view(result: GradeResult) -> dict[str, Any]:
         rows.append({"row": s.row if s.row is not None else "—", "status": s.status,
                      "cells": cells, "message": s.message})
     picture = ""
-    if result.result is not None:
+    if result.result is not None and result.result.pixels is not None:
         picture = pixel_grid_svg(result.result.expected, result.result.got,
-                                 title=f"{result.problem.title}: reference and your pixels")
+                                 title=f"{result.problem.title}: reference and your pixels",
+                                 y_down="grid" in result.problem.given)
     return {
         "id": result.problem.id,
         "title": result.problem.title,
@@ -286,11 +316,7 @@ def result_view(result: GradeResult) -> dict[str, Any]:
         "follow_through_share": score_text(Fraction(result.problem.rubric.follow_through)),
         "k_offset": result.k_offset,
         "result": None if result.result is None else {
-            "derived": result.result.derived,
-            "expected": len(result.result.expected),
-            "got": len(result.result.got),
-            "right": len(set(result.result.expected) & set(result.result.got)),
-            "overlap": f"{float(result.result.credit):.2f}",
+            "lines": result_lines(result),
         },
         "picture": picture,
         "warnings": list(result.warnings),

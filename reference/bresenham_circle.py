@@ -129,7 +129,7 @@ KIND = Kind(
         Field("x", "x_{k+1}", weight=0, aliases=("x_k+1", "xk+1", "next x")),
         Field("y", "y_{k+1}", aliases=("y_k+1", "yk+1", "next y")),
     ),
-    result_fields=(Field("pixels", "pixels"),),
+    result_fields=(Field("pixels", "pixels", type="pixels"),),
     columns=(
         Column("k", ("k",)),
         Column("d_k", ("d",)),

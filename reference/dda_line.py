@@ -163,7 +163,7 @@ KIND = Kind(
         Field("plot_x", "round(x)", aliases=("round(x)", "plotx", "pixel x", "xplot")),
         Field("plot_y", "round(y)", aliases=("round(y)", "ploty", "pixel y", "yplot")),
     ),
-    result_fields=(Field("pixels", "pixels"),),
+    result_fields=(Field("pixels", "pixels", type="pixels"),),
     columns=(
         Column("k", ("k",)),
         Column("x_k", ("x",)),

@@ -154,7 +154,7 @@ KIND = Kind(
         Field("two_x", "2x_{k+1}", weight=0, optional=True, aliases=("2x", "2x_k+1", "2xk+1")),
         Field("two_y", "2y_{k+1}", weight=0.5, optional=True, aliases=("2y", "2y_k+1", "2yk+1")),
     ),
-    result_fields=(Field("pixels", "pixels"),),
+    result_fields=(Field("pixels", "pixels", type="pixels"),),
     columns=(
         Column("k", ("k",)),
         Column("p_k", ("p",)),

@@ -254,7 +254,7 @@ KIND = Kind(
         Field("two_rx2_y", "2rx²y_{k+1}", optional=True,
               aliases=("2rx^2y", "2rx2y", "2rx²y", "2*rx^2*y")),
     ),
-    result_fields=(Field("pixels", "pixels"),),
+    result_fields=(Field("pixels", "pixels", type="pixels"),),
     columns=(
         Column("region", ("region",)),
         Column("k", ("k",)),
