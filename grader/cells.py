@@ -903,6 +903,12 @@ def _format_fraction(value: Fraction) -> str:
     return f"{value.numerator}/{value.denominator}"
 
 
+def _exact_irrational(value: object) -> bool:
+    """An exact number of another type (reference.surd) that converts to float."""
+    return not isinstance(value, (int, Fraction, float, str, bool, tuple)) and hasattr(
+        value, "__float__")
+
+
 def format_value(value: Value | None) -> str:
     """Canonical text for a value; `parse_cell` reads it back (floats to 6 digits).
 
@@ -913,13 +919,21 @@ def format_value(value: Value | None) -> str:
     """
     if value is None:
         return ""
+    if isinstance(value, str):
+        return value  # a name, such as a point's label
     if isinstance(value, bool):
         return "TRUE" if value else "FALSE"
+    if isinstance(value, tuple) and value and all(isinstance(r, tuple) for r in value):
+        # a matrix, row by row
+        return "[" + "; ".join(", ".join(format_value(v) for v in row) for row in value) + "]"
     if isinstance(value, tuple):
         for item in value:
-            if isinstance(item, (bool, tuple)) or not isinstance(item, (int, Fraction, float)):
+            if isinstance(item, (bool, tuple)) or not (
+                    isinstance(item, (int, Fraction, float)) or _exact_irrational(item)):
                 raise TypeError(f"a point's components must be numbers, not {item!r}")
         return "(" + ", ".join(format_value(item) for item in value) + ")"
+    if _exact_irrational(value):
+        return str(value)  # an exact surd prints itself in the cell grammar (3√3 - 9/2)
     if isinstance(value, int):
         return str(value)
     if isinstance(value, Fraction):

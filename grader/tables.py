@@ -54,6 +54,37 @@ def _cell(row: Mapping[str, Any], column: Column) -> str:
     return "(" + ", ".join(format_value(v) for v in values) + ")"
 
 
+def _matrices(problem: Problem) -> dict[int, Any]:
+    """Each step's matrix, for kinds whose rows carry one (on a step's first row)."""
+    return {row.get("step"): row["matrix"] for row in problem.trace.rows
+            if row.get("matrix") is not None}
+
+
+def _matrix_lines(matrix: Sequence[Sequence[Any]]) -> list[str]:
+    cells = [[format_value(v) for v in row] for row in matrix]
+    width = max(len(c) for row in cells for c in row)
+    return ["[ " + "  ".join(c.rjust(width) for c in row) + " ]" for row in cells]
+
+
+def _result_text(name: str, value: Any) -> list[str]:
+    if name == "pixels":
+        return [f"pixels ({len(value)}): {_pixels_text(value)}"]
+    if isinstance(value, Mapping):
+        return [f"{name}: " + "  ".join(f"{n}{_point_text(v)}" for n, v in value.items())]
+    if _is_matrix(value):
+        return [f"{name}:", *("  " + line for line in _matrix_lines(value))]
+    return [f"{name}: {format_value(value)}"]
+
+
+def _point_text(value: Sequence[Any]) -> str:
+    return "(" + ", ".join(format_value(v) for v in value) + ")"
+
+
+def _is_matrix(value: Any) -> bool:
+    return isinstance(value, (list, tuple)) and bool(value) and all(
+        isinstance(r, (list, tuple)) for r in value)
+
+
 def _pixels_text(pixels: Sequence[Sequence[int]]) -> str:
     return " ".join(f"({x}, {y})" for x, y in pixels)
 
@@ -64,7 +95,7 @@ def _setup_text(setup: Mapping[str, Any]) -> str:
 
 
 def table_cells(problem: Problem) -> tuple[list[str], list[list[str]]]:
-    columns = problem.definition.columns
+    columns = [c for c in problem.definition.columns if c.fields != ("matrix",)]
     headings = [c.heading for c in columns]
     return headings, [[_cell(row, c) for c in columns] for row in problem.trace.rows]
 
@@ -86,11 +117,10 @@ def render_text(problem: Problem) -> str:
     if not body:
         lines.append("(no steps)")
     lines.append("")
+    for step, matrix in _matrices(problem).items():
+        lines += [f"matrix of step {step}:", *("  " + m for m in _matrix_lines(matrix))]
     for name, value in trace.result.items():
-        if name == "pixels":
-            lines.append(f"pixels ({len(value)}): {_pixels_text(value)}")
-        else:
-            lines.append(f"{name}: {format_value(value)}")
+        lines += _result_text(name, value)
     return "\n".join(lines) + "\n"
 
 
@@ -110,18 +140,21 @@ def render_markdown(problem: Problem) -> str:
     lines += [md_row(headings), "|" + "|".join("---:" for _ in headings) + "|"]
     lines += [md_row(r) for r in body]
     lines.append("")
+    for step, matrix in _matrices(problem).items():
+        lines += [f"matrix of step {step}:", "", "```", *_matrix_lines(matrix), "```", ""]
     for name, value in trace.result.items():
-        if name == "pixels":
-            lines.append(f"**pixels** ({len(value)}): {_pixels_text(value)}")
+        text = _result_text(name, value)
+        if len(text) > 1:
+            lines += [f"**{name}**:", "", "```", *(t.strip() for t in text[1:]), "```"]
         else:
-            lines.append(f"**{name}**: {format_value(value)}")
+            lines.append("**" + text[0].replace(":", "**:", 1))
     return "\n".join(lines) + "\n"
 
 
 def render_csv(problem: Problem) -> str:
     """The answer key as an answer file: setup lines, the step table, a pixels table."""
     trace = problem.trace
-    fields = [f.name for f in problem.definition.step_fields]
+    fields = [f.name for f in problem.definition.step_fields if f.type != "matrix"]
     out = io.StringIO()
     writer = csv.writer(out, lineterminator="\n")
     for name, value in trace.setup.items():
@@ -132,25 +165,42 @@ def render_csv(problem: Problem) -> str:
     writer.writerow(fields)
     for row in trace.rows:
         writer.writerow([format_value(row.get(f)) for f in fields])
-    pixels = trace.result.get("pixels")
-    if pixels is not None:
+    for step, matrix in _matrices(problem).items():
         writer.writerow([])
-        writer.writerow(["pixels"])
-        for x, y in pixels:
-            writer.writerow([f"({x}, {y})"])
+        writer.writerow([f"matrix {step}"])
+        writer.writerows([format_value(v) for v in row] for row in matrix)
+    for name, value in trace.result.items():
+        if name == "pixels":
+            writer.writerow([])
+            writer.writerow(["pixels"])
+            for x, y in value:
+                writer.writerow([f"({x}, {y})"])
+        elif name == "composite" and _is_matrix(value):
+            writer.writerow([])
+            writer.writerow(["composite"])
+            writer.writerows([format_value(v) for v in row] for row in value)
+        elif not isinstance(value, Mapping) and not _is_matrix(value):
+            writer.writerow([])
+            writer.writerow([name, format_value(value)])
+        # named final points are the last step's rows: nothing more to write
     return out.getvalue()
 
 
 def trace_document(problem: Problem) -> dict[str, Any]:
     """The answer key as the JSON object of SPEC.md (``solve --format json``)."""
     trace = problem.trace
-    return {
+    doc = {
         "problem": problem.id,
         "kind": problem.kind,
         "setup": {k: to_jsonable(v) for k, v in trace.setup.items() if v is not None},
-        "steps": [to_jsonable(r) for r in trace.rows],
+        "steps": [to_jsonable({k: v for k, v in r.items() if k != "matrix"})
+                  for r in trace.rows],
         "result": to_jsonable(trace.result),
     }
+    matrices = _matrices(problem)
+    if matrices:
+        doc["matrices"] = {str(step): to_jsonable(m) for step, m in matrices.items()}
+    return doc
 
 
 def render_json(problem: Problem) -> str:
@@ -168,13 +218,14 @@ def render_template(problem: Problem, fmt: str) -> str:
     """A blank answer file with the right headings for the problem's kind."""
     definition = problem.definition
     setup_names = [f.name for f in definition.setup_fields]
-    step_names = [f.name for f in definition.step_fields]
+    step_names = [f.name for f in definition.step_fields if f.type != "matrix"]
     if fmt == "json":
+        blank = {"pixels": [], "points": {}, "matrix": []}
         doc = {
             "problem": problem.id,
             "setup": {name: None for name in setup_names},
             "steps": [],
-            "result": {f.name: [] for f in definition.result_fields},
+            "result": {f.name: blank.get(f.type) for f in definition.result_fields},
         }
         return json.dumps(doc, indent=2) + "\n"
     out = io.StringIO()

@@ -713,7 +713,23 @@ def test_format_float_is_close(value: float) -> None:
     assert float(back) == pytest.approx(value, rel=1e-5)  # type: ignore[arg-type]
 
 
-@pytest.mark.parametrize("value", [object(), "7", [1, 2], ((1, 2), 3), (True, 1), 1j])
+def test_format_shows_names_matrices_and_exact_surds() -> None:
+    class Surd:  # the shape of reference.surd's numbers: exact, printable, float-able
+        def __float__(self) -> float:
+            return 3 * math.sqrt(3) - 4.5
+
+        def __str__(self) -> str:
+            return "3√3 - 9/2"
+
+    assert format_value("A") == "A"
+    assert format_value(((1, 0), (F(1, 2), 1))) == "[1, 0; 0.5, 1]"
+    assert format_value(Surd()) == "3√3 - 9/2"
+    back = parse_cell(format_value(Surd()))
+    assert float(back) == pytest.approx(float(Surd()))  # type: ignore[arg-type]
+    assert format_value((Surd(), 1)) == "(3√3 - 9/2, 1)"
+
+
+@pytest.mark.parametrize("value", [object(), [1, 2], ((1, 2), 3), (True, 1), 1j])
 def test_format_rejects_other_types(value: object) -> None:
     with pytest.raises(TypeError):
         format_value(value)  # type: ignore[arg-type]
