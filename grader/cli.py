@@ -47,6 +47,16 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--html", metavar="FILE", help="also write a one-answer HTML report")
     p.set_defaults(run=cmd_check)
 
+    p = sub.add_parser("grade", help="grade a class: reports, grades.csv, results.json")
+    p.add_argument("--problems", nargs="+", required=True, metavar="PATH",
+                   help="problem files or folders")
+    p.add_argument("--submissions", required=True, metavar="DIR|ZIP",
+                   help="a folder (one sub-folder or JSON file per student) or a zip")
+    p.add_argument("--out", metavar="DIR", help="output folder (default reports/<name>/)")
+    p.add_argument("--roster", metavar="CSV", help="roster: id, name, email, section, ...")
+    p.add_argument("--jobs", type=int, metavar="N", help="processes (default: the cores)")
+    p.set_defaults(run=cmd_grade)
+
     p = sub.add_parser("validate", help="check problem files (files and folders)")
     p.add_argument("paths", nargs="+", metavar="PATH")
     p.set_defaults(run=cmd_validate)
@@ -99,6 +109,49 @@ def cmd_check(args: argparse.Namespace) -> int:
     if args.html:
         print(f"wrote {args.html}", file=sys.stderr)
     return 0
+
+
+def cmd_grade(args: argparse.Namespace) -> int:
+    from grader.batch import grade_folder
+    from grader.reports import write_reports
+
+    if args.jobs is not None and args.jobs < 1:
+        raise UsageError(f"--jobs must be 1 or more, not {args.jobs}")
+    source = Path(args.submissions)
+    out = Path(args.out) if args.out else Path("reports") / (source.stem or "class")
+    result = grade_folder(args.problems, source, roster=args.roster, jobs=args.jobs,
+                          progress=_progress(sys.stderr))
+    write_reports(result, out)
+    counts: dict[str, int] = {}
+    for f in result.files:
+        counts[f.status] = counts.get(f.status, 0) + 1
+    summary = ", ".join(f"{n} {status}" for status, n in sorted(counts.items()))
+    print(f"Graded {len(result.students)} students ({summary or 'no files'}).")
+    print(f"Reports written to {out}{os.sep}: open {out / 'index.html'}")
+    return 0
+
+
+def _progress(stream):  # noqa: ANN001, ANN202 - a small closure over the stream
+    """A progress bar on a terminal; plain lines (every 10%) otherwise."""
+    tty = hasattr(stream, "isatty") and stream.isatty()
+    state = {"last": -1}
+
+    def report(done: int, total: int) -> None:
+        if total == 0:
+            return
+        share = done * 100 // total
+        if tty:
+            bar = "#" * (share // 4)
+            stream.write(f"\rgrading {bar:<25} {done}/{total}")
+            if done == total:
+                stream.write("\n")
+            stream.flush()
+        elif share // 10 != state["last"] // 10 or done == total:
+            state["last"] = share
+            stream.write(f"graded {done}/{total} students\n")
+            stream.flush()
+
+    return report
 
 
 def cmd_validate(args: argparse.Namespace) -> int:
