@@ -84,6 +84,10 @@ def align(reference: Sequence[Mapping[str, Any]], answer: Sequence[Mapping[str, 
         return total
 
     n, m = len(answer), len(reference)
+    if n == m and all(a == r for a, r in zip(ans_keys, ref_keys)) and all(
+            a_k is not None for _, a_k in ans_keys):
+        # Numbered one for one with the reference: no row is missing or extra.
+        return Alignment(tuple((j, j) for j in range(n)), offset)
     if n * m > MAX_DP_CELLS:
         return Alignment(_pair_by_key(ref_keys, ans_keys), offset)
     # dp[i][j]: cheapest alignment of answer[:i] with reference[:j]

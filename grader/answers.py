@@ -1374,9 +1374,15 @@ def _sniff_delimiter(data: bytes, encoding: str, reader: _TableReader) -> str:
             size += len(text)
             if len(lines) >= _SNIFF_LINES or size >= _SNIFF_CHARS:
                 break
+    sample = "".join(lines)
+    present = [d for d in _DELIMITERS if d in sample]
+    if len(present) <= 1:  # nothing to choose between: skip the trial reads
+        return present[0] if present else ","
     best: tuple[int, int, int] | None = None
     chosen = ","
     for rank, delimiter in enumerate(_DELIMITERS):
+        if delimiter not in present:
+            continue
         rows = [cells for _, cells in _csv_rows(io.StringIO("".join(lines)), delimiter,
                                                 _Sink(reader.source))]
         score = 0

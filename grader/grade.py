@@ -167,6 +167,9 @@ def _number(v: Any) -> Fraction | float | None:
     return value if math.isfinite(value) else None
 
 
+_EXACT = (int, Fraction)
+
+
 def same(got: Any, expected: Any, tolerance: Tolerance, *, rounded_ok: bool = False,
          sign_free: bool = False) -> bool:
     """Is the student's value right? Integers must be exact; other values may be off by
@@ -180,6 +183,8 @@ def same(got: Any, expected: Any, tolerance: Tolerance, *, rounded_ok: bool = Fa
     """
     if got is None or expected is None:
         return False
+    if type(got) in _EXACT and type(expected) in _EXACT and got == expected:
+        return True  # the common case, decided without conversions
     if isinstance(expected, tuple) or isinstance(got, tuple):
         return (isinstance(expected, tuple) and isinstance(got, tuple)
                 and len(got) == len(expected)
