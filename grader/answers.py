@@ -493,11 +493,11 @@ def _problem_with(value: Any, want: str) -> str | None:
         return None
     if isinstance(value, tuple):
         return f"expected a number, not a point {format_value(value)}"
-    if isinstance(value, bool):  # kept for a yes/no field; never a step number or region
-        return f"expected a number, not {format_value(value)}" if want != "number" else None
     if want == "bool":
         return None if isinstance(value, bool) or value in (0, 1) else \
             f"expected yes or no (TRUE/FALSE), not {format_value(value)}"
+    if isinstance(value, bool):  # kept for a yes/no field; never a step number or region
+        return f"expected a number, not {format_value(value)}" if want != "number" else None
     if want == "k" and not isinstance(value, int):
         return f"a step number is a whole number, not {format_value(value)}"
     if want == "region" and value not in (1, 2):
@@ -1299,6 +1299,9 @@ def _is_heading(matches: list[HeadingMatch | None]) -> bool:
 
 
 def _read_csv(data: bytes, encoding: str, source: str, problem: Problem) -> Answer:
+    picture = _grid_picture(data, encoding, source, problem)
+    if picture is not None:
+        return picture
     reader = _TableReader(source, problem)
     delimiter = _sniff_delimiter(data, encoding, reader)
     rows = _csv_rows(_text_stream(data, encoding), delimiter, reader.sink)
@@ -1306,6 +1309,23 @@ def _read_csv(data: bytes, encoding: str, source: str, problem: Problem) -> Answ
         return reader.read(rows)
     except UnicodeDecodeError:  # checked before reading; a safety net
         raise AnswerError("cannot be decoded", source=source) from None
+
+
+def _grid_picture(data: bytes, encoding: str, source: str, problem: Problem) -> Answer | None:
+    """A fill answered as the final grid, drawn with the fill character."""
+    grid = problem.given.get("grid")
+    if not isinstance(grid, list) or len(data) > 1 << 20:
+        return None
+    from grader.grid_picture import read_grid_picture
+
+    lines = data.decode(encoding, errors="replace").splitlines()
+    fill = problem.given.get("fill", "*")
+    found = read_grid_picture(lines, grid=grid, fill=fill)
+    if found is None:
+        return None
+    pixels, warnings = found
+    return Answer(source, (), result={"pixels": tuple(pixels)}, layout="picture",
+                  warnings=tuple(warnings))
 
 
 def _csv_rows(stream: io.TextIOBase, delimiter: str, sink: _Sink) -> Iterator[Row]:

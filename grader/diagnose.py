@@ -154,6 +154,8 @@ def _stop_rule(kind: str) -> str:
         "midpoint_ellipse": "when y reaches 0 at the end of region 2",
         "bresenham_line": "when the end point is plotted (max(|dx|, |dy|) steps)",
         "dda_line": "at the end point (k = steps)",
+        "boundary_fill": "when no coloured pixel has a neighbour left to fill",
+        "flood_fill": "when no coloured pixel has a neighbour left to fill",
     }.get(kind, "at its end condition")
 
 

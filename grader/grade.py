@@ -226,17 +226,27 @@ def _graded_fields(kind: Kind, answer: Answer, problem: Problem) -> list[str]:
 
 
 def _compare_field(problem: Problem, name: str, got_cell: Any, expected: Any,
-                   predicted: Any, weight: float) -> FieldVerdict:
+                   predicted: Any, weight: float, *, paired: bool = True,
+                   foreseen: bool = False) -> FieldVerdict:
+    """One field; ``paired`` when a reference row pairs with the answer row, ``foreseen``
+    when follow-through predicted a row (whose value for this field is ``predicted``)."""
     kind = problem.definition
     spec = kind.field(name)
     tol = problem.tolerance
-    if got_cell is None:
-        return FieldVerdict(name, expected, None, "blank", weight, predicted)
-    got, text, error = got_cell.value, got_cell.text, got_cell.error
+    error = got_cell.error if got_cell is not None else None
     if error is not None:
-        return FieldVerdict(name, expected, None, "unreadable", weight, predicted, text, error)
-    if got is None:
+        return FieldVerdict(name, expected, None, "unreadable", weight, predicted,
+                            got_cell.text, error)
+    if got_cell is None or got_cell.value is None:
+        text = got_cell.text if got_cell is not None else ""
+        # a blank where the table has nothing to write (x_cross of an edge that does not
+        # cross, a step's second row without a matrix) is right
+        if paired and expected is None:
+            return FieldVerdict(name, None, None, "correct", weight, predicted, text)
+        if not paired and foreseen and predicted is None:
+            return FieldVerdict(name, None, None, "carried", weight, predicted, text)
         return FieldVerdict(name, expected, None, "blank", weight, predicted, text)
+    got, text = got_cell.value, got_cell.text
     if expected is not None and same(got, expected, tol, rounded_ok=spec.rounded_ok):
         status = "correct"
     elif predicted is not None and same(got, predicted, tol, rounded_ok=spec.rounded_ok):
@@ -376,7 +386,8 @@ def grade(problem: Problem, answer: Answer) -> GradeResult:
             expected = ref_row.get(name) if ref_row is not None else None
             fields[name] = _compare_field(problem, name, row.cells.get(name), expected,
                                           predicted.get(name) if predicted else None,
-                                          weights.get(name, 1.0))
+                                          weights.get(name, 1.0), paired=ref_row is not None,
+                                          foreseen=predicted is not None)
         if name_k := fields.get("k"):  # a table numbered from 1 is read as from 0
             if alignment.offset and isinstance(name_k.got, int) and ref_row is not None:
                 fields["k"] = _compare_field(problem, "k", _shifted(row, alignment.offset),
