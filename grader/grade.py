@@ -157,7 +157,7 @@ def _number(v: Any) -> Fraction | float | None:
     if isinstance(v, bool) or v is None or isinstance(v, str):
         return None
     if isinstance(v, (int, Fraction)):
-        return Fraction(v)
+        return v  # exact already; ints and Fractions compare and subtract with each other
     if isinstance(v, float):
         return v if math.isfinite(v) else None
     try:  # an exact irrational (a surd) is compared by its value
@@ -274,14 +274,28 @@ def _credit(verdicts: Mapping[str, FieldVerdict], follow_through: float) -> Frac
     if not weighted:  # every field is a counter: count them equally
         weighted = [FieldVerdict(v.name, v.expected, v.got, v.status, 1.0)
                     for n, v in verdicts.items() if n not in LABELS] or list(verdicts.values())
-    total = sum(Fraction(v.weight) for v in weighted)
+    total = sum(_exact_weight(v.weight) for v in weighted)
     if total == 0:
         return Fraction(0)
-    earned = sum(Fraction(v.weight) * (1 if v.status == "correct" else
-                                       Fraction(follow_through) if v.status == "carried" else
-                                       v.partial or 0)
+    earned = sum(_exact_weight(v.weight) * (1 if v.status == "correct" else
+                                            Fraction(follow_through) if v.status == "carried"
+                                            else v.partial or 0)
                  for v in weighted)
-    return earned / total
+    return Fraction(earned) / total
+
+
+_WEIGHTS: dict[Any, Fraction | int] = {}
+
+
+def _exact_weight(weight: Any) -> Fraction | int:
+    """A field weight as an exact number (weights are few: the conversions are cached)."""
+    exact = _WEIGHTS.get(weight)
+    if exact is None:
+        exact = Fraction(repr(weight)) if isinstance(weight, float) else Fraction(weight)
+        if exact.denominator == 1:
+            exact = exact.numerator
+        _WEIGHTS[weight] = exact
+    return exact
 
 
 def _state(kind: Kind, params: Any, values: Mapping[str, Any], fallback: Any) -> Any:
@@ -601,6 +615,8 @@ def _parts(problem: Problem, setup: Mapping[str, FieldVerdict], steps: Sequence[
     return parts
 
 
-def _round2(value: Fraction) -> Fraction:
+def _round2(value: Fraction | int) -> Fraction:
     """Half up to 2 decimals, exactly (so 0.125 -> 0.13 on every machine)."""
-    return Fraction(math.floor(value * 100 + Fraction(1, 2)), 100)
+    value = Fraction(value)
+    n, d = value.numerator * 100, value.denominator
+    return Fraction((2 * n + d) // (2 * d), 100)  # floor(n/d + 1/2) in integers

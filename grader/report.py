@@ -34,6 +34,13 @@ def score_text(value: Fraction) -> str:
     return "0" if text == "-0" else text
 
 
+def _share(value: Fraction) -> float | int:
+    """A share in [0, 1] for JSON, to 4 decimals (the same on every machine)."""
+    if value.denominator == 1:
+        return value.numerator
+    return round(value.numerator / value.denominator, 4)
+
+
 def _number(value: Fraction) -> float | int:
     from grader.grade import _round2
 
@@ -65,7 +72,7 @@ def result_document(result: GradeResult) -> dict[str, Any]:
             "k": to_jsonable(s.k),
             **({"region": s.region} if s.region is not None else {}),
             "status": s.status,
-            "credit": _number(s.credit),
+            "credit": _share(s.credit),
             "fields": {name: _field_doc(v) for name, v in s.fields.items()},
             "message": s.message,
         })
@@ -82,10 +89,10 @@ def result_document(result: GradeResult) -> dict[str, Any]:
         "setup": {name: _field_doc(v) for name, v in result.setup.items()},
         "steps": steps,
         "result": None if result.result is None else {
-            "credit": _number(result.result.credit),
+            "credit": _share(result.result.credit),
             "derived": result.result.derived,
             "fields": {name: {"expected": to_jsonable(_plain(f.expected)),
-                              "got": to_jsonable(_plain(f.got)), "credit": _number(f.credit),
+                              "got": to_jsonable(_plain(f.got)), "credit": _share(f.credit),
                               "derived": f.derived}
                        for name, f in result.result.fields.items()},
         },
