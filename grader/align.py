@@ -24,6 +24,10 @@ from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
+#: the fields that number or name a row rather than compute it; the numbered one may be
+#: shifted (a table from 1), the others are matched as written
+NUMBERED = ("k", "edge", "step")
+NAMED = ("region", "point")
 GAP = 1.0             # an unpaired row
 STEP_MISMATCH = 1.0   # paired rows whose step numbers differ
 FIELD_MISMATCH = 0.5  # paired rows that differ in every compared field
@@ -40,14 +44,27 @@ class Alignment:
     offset: int = 0
 
 
-def _k_offset(ref_keys: Sequence[tuple[Any, Any]], ans_keys: Sequence[tuple[Any, Any]]) -> int:
+def _key(row: Mapping[str, Any]) -> tuple[Any, Any, Any]:
+    """(region, name, number) of a row: what places it in the table."""
+    name = row.get("point")
+    number = next((row.get(f) for f in NUMBERED if row.get(f) is not None), None)
+    return (row.get("region"), None if name is None else label(name), _int_or_none(number))
+
+
+def label(name: Any) -> str:
+    """A point's name as written, without case or primes (A, a, A' and A'' are A)."""
+    return str(name).strip().rstrip("'′″").casefold()
+
+
+def _k_offset(ref_keys: Sequence[tuple[Any, Any, Any]],
+              ans_keys: Sequence[tuple[Any, Any, Any]]) -> int:
     """The shift of the answer's step numbering that makes most of them exist in the
     reference; 0 wins ties (a table from k = 0 with one extra row is not shifted)."""
     known = set(ref_keys)
     best, best_hits = 0, -1
     for offset in (0, 1, -1):
-        hits = sum(1 for region, k in ans_keys
-                   if isinstance(k, int) and (region, k - offset) in known)
+        hits = sum(1 for region, name, k in ans_keys
+                   if isinstance(k, int) and (region, name, k - offset) in known)
         if hits > best_hits:
             best, best_hits = offset, hits
     return best
@@ -63,17 +80,21 @@ def align(reference: Sequence[Mapping[str, Any]], answer: Sequence[Mapping[str, 
     ``equal(field, got, expected)`` compares values (default ``==``).
     """
     eq = equal or (lambda _f, a, b: a == b)
-    ref_keys = [(r.get("region"), r.get("k")) for r in reference]
-    ans_keys = [(a.get("region"), _int_or_none(a.get("k"))) for a in answer]
-    offset = _k_offset(ref_keys, ans_keys) if any(k is not None for _, k in ans_keys) else 0
-    ans_keys = [(region, None if k is None else k - offset) for region, k in ans_keys]
+    ref_keys = [_key(r) for r in reference]
+    ans_keys = [_key(a) for a in answer]
+    numbered = any(k is not None for _, _, k in ans_keys)
+    offset = _k_offset(ref_keys, ans_keys) if numbered else 0
+    ans_keys = [(region, name, None if k is None else k - offset)
+                for region, name, k in ans_keys]
 
     def cost(i: int, j: int) -> float:
-        (a_region, a_k), (r_region, r_k) = ans_keys[i], ref_keys[j]
+        (a_region, a_name, a_k), (r_region, r_name, r_k) = ans_keys[i], ref_keys[j]
         if a_region is not None and r_region is not None and a_region != r_region:
             return float("inf")
         total = 0.0
         if a_k is not None and r_k is not None and a_k != r_k:
+            total += STEP_MISMATCH
+        if a_name is not None and r_name is not None and a_name != r_name:
             total += STEP_MISMATCH
         fields = [f for f in compare if answer[i].get(f) is not None]
         if fields:
@@ -85,7 +106,7 @@ def align(reference: Sequence[Mapping[str, Any]], answer: Sequence[Mapping[str, 
 
     n, m = len(answer), len(reference)
     if n == m and all(a == r for a, r in zip(ans_keys, ref_keys)) and all(
-            a_k is not None for _, a_k in ans_keys):
+            a_k is not None for _, _, a_k in ans_keys):
         # Numbered one for one with the reference: no row is missing or extra.
         return Alignment(tuple((j, j) for j in range(n)), offset)
     if n * m > MAX_DP_CELLS:
@@ -127,11 +148,12 @@ def align(reference: Sequence[Mapping[str, Any]], answer: Sequence[Mapping[str, 
     return Alignment(tuple(pairs), offset)
 
 
-def _pair_by_key(ref_keys: Sequence[tuple[Any, Any]],
-                 ans_keys: Sequence[tuple[Any, Any]]) -> tuple[tuple[int | None, int | None], ...]:
-    """Linear-time pairing for huge tables: by (region, k) when the answer numbers its
-    rows, else by position."""
-    if all(k is None for _, k in ans_keys):
+def _pair_by_key(ref_keys: Sequence[tuple[Any, Any, Any]],
+                 ans_keys: Sequence[tuple[Any, Any, Any]]
+                 ) -> tuple[tuple[int | None, int | None], ...]:
+    """Linear-time pairing for huge tables: by (region, name, k) when the answer numbers
+    its rows, else by position."""
+    if all(k is None for _, _, k in ans_keys):
         n, m = len(ans_keys), len(ref_keys)
         return tuple((j if j < m else None, j if j < n else None) for j in range(max(n, m)))
     index = {key: j for j, key in enumerate(ref_keys)}

@@ -494,7 +494,7 @@ def _problem_with(value: Any, want: str) -> str | None:
     if isinstance(value, tuple):
         return f"expected a number, not a point {format_value(value)}"
     if want == "bool":
-        return None if isinstance(value, bool) or value in (0, 1) else \
+        return None if isinstance(value, bool) or value in (0, 1, "boundary") else \
             f"expected yes or no (TRUE/FALSE), not {format_value(value)}"
     if isinstance(value, bool):  # kept for a yes/no field; never a step number or region
         return f"expected a number, not {format_value(value)}" if want != "number" else None
@@ -503,6 +503,16 @@ def _problem_with(value: Any, want: str) -> str | None:
     if want == "region" and value not in (1, 2):
         return f"the region is 1 or 2, not {format_value(value)}"
     return None
+
+
+#: yes/no cells as students write them; "boundary" is the inside tests' third answer
+_VERDICTS: dict[str, bool | str] = {
+    "✓": True, "✔": True, "✗": False, "✘": False, "y": True, "n": False, "t": True,
+    "f": False, "inside": True, "in": True, "outside": False, "out": False,
+    "boundary": "boundary", "on boundary": "boundary", "on the boundary": "boundary",
+    "on edge": "boundary", "on an edge": "boundary", "on the edge": "boundary",
+}
+_VERDICT_RE = re.compile(r"[\s_.!]+")
 
 
 def _want(name: str, kind: Kind | None = None) -> str:
@@ -583,6 +593,9 @@ class _Reader:
         if hit is None:
             if want == "k" and text.lower() in _START_WORDS:
                 hit = (0, (0,), None)
+            elif want == "bool" and _VERDICT_RE.sub(" ", text).strip().lower() in _VERDICTS:
+                value = _VERDICTS[_VERDICT_RE.sub(" ", text).strip().lower()]
+                hit = (value, (value,), None)
             else:
                 parsed = self._parsed(text)
                 if isinstance(parsed, CellError):

@@ -61,7 +61,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("paths", nargs="+", metavar="PATH")
     p.set_defaults(run=cmd_validate)
 
-    p = sub.add_parser("demo", help="render the bundled problems into reports/demo/")
+    p = sub.add_parser("demo", help="grade the bundled example class into reports/demo/")
     p.add_argument("--out", default=str(Path("reports") / "demo"), help="output folder")
     p.set_defaults(run=cmd_demo)
     return parser
@@ -180,9 +180,9 @@ def cmd_validate(args: argparse.Namespace) -> int:
 def cmd_demo(args: argparse.Namespace) -> int:
     from grader.demo import run_demo
 
-    index = run_demo(args.out)
-    print(f"Reports written to {index.parent}{os.sep}")
-    print(f"Open {index} in a browser.")
+    index = run_demo(args.out, progress=_progress(sys.stderr))
+    print(f"Graded the bundled example class; reports written to {index.parent}{os.sep}")
+    print(f"Open {index} in a browser (answer keys: {index.parent / 'answer-keys.html'}).")
     return 0
 
 

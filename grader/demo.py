@@ -44,8 +44,11 @@ def answer_keys_page(problems: Sequence[Problem], *, heading: str = "Answer keys
                        generated_at="")
 
 
-def run_demo(out: str | Path = Path("reports") / "demo") -> Path:
-    """Render every bundled problem's answer key into ``out/index.html``; return its path."""
+DEMO_CLASS = Path(__file__).resolve().parent / "demo" / "class"
+
+
+def bundled_problems() -> list[Problem]:
+    """The bank's problems, the course's questions first."""
     from problems import BANK_DIR
 
     problems, issues = load_problems([BANK_DIR])
@@ -53,6 +56,45 @@ def run_demo(out: str | Path = Path("reports") / "demo") -> Path:
         from grader.errors import ProblemFileErrors
 
         raise ProblemFileErrors(issues)
-    problems.sort(key=lambda p: (p.id.startswith("x-"), p.id))  # the course's questions first
-    page = answer_keys_page(problems, heading="cg-grader demo: the bundled problem bank")
-    return write_atomic(inside(out, "index.html"), page)
+    problems.sort(key=lambda p: (p.id.startswith("x-"), p.id))
+    return problems
+
+
+def course_problems() -> list[Problem]:
+    return [p for p in bundled_problems() if not p.id.startswith("x-")]
+
+
+def run_demo(out: str | Path = Path("reports") / "demo", *, jobs: int | None = None,
+             progress: Any = None) -> Path:
+    """Grade the bundled example class into ``out`` (``index.html``, a report per student,
+    ``grades.csv``, ``results.json``) with the bank's answer keys beside them in
+    ``answer-keys.html``; return the path of ``index.html``."""
+    from grader.batch import discover, grade_class, read_roster
+    from grader.reports import write_reports
+
+    problems = course_problems()
+    found, records = discover(DEMO_CLASS / "submissions", {p.id: p for p in problems})
+    result = grade_class(problems, found, records,
+                         roster=read_roster(DEMO_CLASS / "roster.csv"), jobs=jobs,
+                         progress=progress, source="the bundled example class")
+    write_reports(result, out)
+    write_atomic(inside(out, "answer-keys.html"),
+                 answer_keys_page(problems, heading="Answer keys of the course's questions"))
+    return Path(out) / "index.html"
+
+
+def build_demo_class() -> Path:
+    """Regenerate the bundled class (``python -m grader.demo``): 30 synthetic students
+    with the course's typical mistakes, and the question bank's own worked answers."""
+    import shutil
+
+    from grader.synthetic import build_class
+
+    if DEMO_CLASS.exists():
+        shutil.rmtree(DEMO_CLASS)
+    bank = Path(__file__).resolve().parent.parent / "tests" / "data" / "bank"
+    return build_class(course_problems(), DEMO_CLASS, students=30, bank_answers=bank)
+
+
+if __name__ == "__main__":
+    print(f"wrote {build_demo_class()}")

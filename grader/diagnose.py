@@ -116,9 +116,9 @@ def _mutants(result: GradeResult) -> Iterator[Diagnosis]:
         return
     for mutant in problem.definition.mutants:
         rows, contradicted = replay(problem, result, mutant)
-        # a misconception is systematic: where the student followed the right rule instead
-        # more often than the wrong one, the wrong rule is not theirs
-        if rows and len(rows) >= contradicted:
+        # a misconception is systematic: where the student followed the right rule as
+        # often as the wrong one, the wrong rule is not shown to be theirs
+        if rows and len(rows) > contradicted:
             yield Diagnosis(mutant.code, mutant.message, tuple(rows))
 
 

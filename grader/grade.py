@@ -30,12 +30,13 @@ from dataclasses import dataclass, field
 from fractions import Fraction
 from typing import Any
 
-from grader.align import align
+from grader.align import NUMBERED, align
 from grader.answer import Answer, AnswerRow
 from grader.problem import Problem, Tolerance
 from reference import Kind
 
-LABELS = ("k", "region")  # fields that number rows; shown and checked, never decisive
+#: fields that number or name rows: shown and checked, never decisive for a row's status
+LABELS = ("k", "region", "edge", "step", "point")
 
 
 @dataclass(frozen=True)
@@ -402,10 +403,12 @@ def grade(problem: Problem, answer: Answer) -> GradeResult:
                                           predicted.get(name) if predicted else None,
                                           weights.get(name, 1.0), paired=ref_row is not None,
                                           foreseen=predicted is not None)
-        if name_k := fields.get("k"):  # a table numbered from 1 is read as from 0
-            if alignment.offset and isinstance(name_k.got, int) and ref_row is not None:
-                fields["k"] = _compare_field(problem, "k", _shifted(row, alignment.offset),
-                                             ref_row.get("k"), None, name_k.weight)
+        for numbered in NUMBERED:  # a table numbered from 1 is read as from 0
+            verdict = fields.get(numbered)
+            if verdict and alignment.offset and isinstance(verdict.got, int) and ref_row:
+                fields[numbered] = _compare_field(
+                    problem, numbered, _shifted(row, numbered, alignment.offset),
+                    ref_row.get(numbered), None, verdict.weight)
         if ref_row is not None:
             status = _row_status(fields)
             credit = _credit(fields, problem.rubric.follow_through)
@@ -478,10 +481,10 @@ def _message(problem: Problem, status: str, fields: Mapping[str, FieldVerdict],
     return text
 
 
-def _shifted(row: AnswerRow, offset: int) -> Any:
+def _shifted(row: AnswerRow, name: str, offset: int) -> Any:
     from grader.answer import Cell
 
-    cell = row.cells["k"]
+    cell = row.cells[name]
     return Cell(cell.value - offset, cell.text, cell.line, cell.column)
 
 

@@ -83,14 +83,27 @@ def refused(text: str | bytes, name: str = Q13B, suffix: str = ".csv") -> Answer
 
 
 def _check_round_trip(answer: Answer, prob: Problem) -> None:
-    names = [f.name for f in prob.definition.step_fields]
-    assert answer.fields == tuple(names)
-    assert values(answer) == [{n: row[n] for n in names} for row in prob.trace.rows]
-    assert {k: c.value for k, c in answer.setup.items()} == {
-        k: v for k, v in prob.trace.setup.items() if v is not None}
-    assert answer.result == {"pixels": tuple(prob.trace.result["pixels"])}
+    from grader.grade import _result_credit, grade, same
+
+    tol = prob.tolerance
+    names = [f.name for f in prob.definition.step_fields if f.name in answer.fields]
+    assert {f.name for f in prob.definition.step_fields if f.type != "matrix"} <= set(names)
+    got = values(answer)
+    assert len(got) == len(prob.trace.rows)
+    for mine, ref in zip(got, prob.trace.rows):
+        for n in names:
+            assert (mine.get(n) is None and ref.get(n) is None) or same(mine.get(n), ref[n], tol)
+    setup = {k: c.value for k, c in answer.setup.items()}
+    expected_setup = {k: v for k, v in prob.trace.setup.items() if v is not None}
+    assert setup.keys() == expected_setup.keys()
+    assert all(same(setup[k], v, tol) for k, v in expected_setup.items())
+    types = {f.name: f.type for f in prob.definition.result_fields}
+    for name, value in answer.result.items():  # what the file gives is the trace's result
+        assert _result_credit(types[name], value, prob.trace.result[name], tol) == 1, name
     assert answer.issues == () and answer.warnings == ()
     assert answer.layout == "next"
+    result = grade(prob, answer)
+    assert result.score == result.max_score
 
 
 @pytest.mark.parametrize("path", ALL_PROBLEMS, ids=lambda p: p.stem)

@@ -23,10 +23,11 @@ CASES = [
     ("u1-q08.csv", "u1-q08-dda-2-2-6-6", "M M M M M", {}, "1.2"),
     # Q9: right, but its table of current points has a 5th decision, p_4, at the end point.
     ("u1-q09.csv", "u1-q09-bresenham-2-2-6-6", "C C C C X", {"past_termination": [5]}, "3.7"),
-    # Q10: p_6 = 3 (it is 5: the update used the old y with the new x); then a row past
-    # x >= y. The pixel (7, 7) is still right.
+    # Q10: p_6 = 3 (it is 5; 3 is what the update gives with the old y and the new x, but
+    # the same table uses the new y at k = 4, so no systematic mistake is claimed); then a
+    # row past x >= y. The pixel (7, 7) is still right.
     ("u1-q10.tsv", "u1-q10-midpoint-circle-r10-center-1-1", "C C C C C C W X",
-     {"old_coordinate_in_update": [7], "past_termination": [8]}, "5.35"),
+     {"past_termination": [8]}, "5.35"),
     # Q11: p1_1 = -260 (the + ry² is missing), p1_2 = -152 (old x), then slips on every row;
     # region 1 runs one row too far and region 2 is never done.
     ("u1-q11.tsv", "u1-q11-midpoint-ellipse-8-6", "C W W W W W W W M M M",

@@ -1,0 +1,53 @@
+"""Flood fill: repaint the pixels of the seed's colour connected to ``seed``.
+
+The textbook's recursive procedure (Hearn & Baker's ``floodFill4``)::
+
+    floodFill(x, y): if pixel (x, y) still has the seed's original colour:
+        colour it with the fill colour, then floodFill each neighbour in turn
+
+Any other colour stops it, boundary or not, so of a two-coloured interior only the
+seed's colour is repainted. Neighbours are tried in ``options.order`` as for boundary
+fill: ``hb`` (default) right, left, down, up (then the four diagonals when
+``connectivity: 8``), ``gfg`` right, down, left, up, or a list of [dx, dy]. ``grid`` rows
+are top row first, x the column and y the row (y grows downward). Row k is the k-th
+pixel coloured; the result is the filled set.
+
+GeeksforGeeks' flood-fill example: the 2s reached from (4, 4) become 3s.
+
+>>> from reference.kind import solve
+>>> screen = ["11111111", "11111100", "10011011", "12222010",
+...           "11122010", "11122220", "11111211", "11111221"]
+>>> t = solve(KIND, {"grid": screen, "seed": [4, 4], "fill": "3"})
+>>> len(t.rows), t.rows[:3]
+(13, ({'k': 0, 'x': 4, 'y': 4}, {'k': 1, 'x': 3, 'y': 4}, {'k': 2, 'x': 3, 'y': 5}))
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any
+
+from reference import fill_common as fc
+from reference.kind import Kind
+
+
+def prepare(given: Mapping[str, Any], options: Mapping[str, Any]) -> fc.Params:
+    return fc.prepare(given, options, "flood")
+
+
+KIND = Kind(
+    name="flood_fill",
+    title="Flood fill",
+    given_schema=fc.given_schema("flood"),
+    options_schema=fc.OPTIONS_SCHEMA,
+    setup_fields=(),
+    step_fields=fc.STEP_FIELDS,
+    result_fields=fc.RESULT_FIELDS,
+    columns=fc.COLUMNS,
+    mutants=fc.mutants("flood"),
+    explain=fc.explain,
+    prepare=prepare, setup=fc.setup, first=fc.first, step=fc.step, from_row=fc.from_row,
+    row=fc.row, result=fc.result, estimate=fc.estimate,
+    steps_graded=lambda p: p.grade_order,
+    doc=__doc__ or "",
+)
