@@ -463,7 +463,8 @@ def _message(problem: Problem, status: str, fields: Mapping[str, FieldVerdict],
     if len(point) == 2 and any(v in wrong for v in point):
         expected = ", ".join(format_value(v.expected) for v in point)
         got = ", ".join(shown(v) for v in point)
-        parts.append(f"the pixel should be ({expected}), not ({got})")
+        what = "pixel" if "pixels" in problem.trace.result else "point"
+        parts.append(f"the {what} should be ({expected}), not ({got})")
     for v in wrong:
         if v in point and len(point) == 2:
             continue
@@ -521,7 +522,9 @@ def _result_verdict(problem: Problem, answer: Answer) -> ResultVerdict | None:
     for name, want in expected.items():
         if name in answer.result:
             got, from_rows = answer.result[name], False
-        elif derived.get(name) is not None and answer.rows:
+        elif derived.get(name) is not None and answer.rows and (
+                types.get(name) != "matrix" or "matrix" in answer.fields):
+            # a composite matrix comes from the rows only when they give the step matrices
             got, from_rows = derived[name], True
         else:
             continue

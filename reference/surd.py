@@ -248,7 +248,11 @@ def _make(parts: tuple[Fraction, ...]) -> Number:
 
 
 def _multiply(x: tuple[Fraction, ...], y: tuple[Fraction, ...]) -> tuple[Fraction, ...]:
-    """(a + b√2 + c√3 + d√6)(e + f√2 + g√3 + h√6), with √2√3 = √6, √2√6 = 2√3, √3√6 = 3√2."""
+    """(a + b√2 + c√3 + d√6)(e + f√2 + g√3 + h√6), with √2√3 = √6, √2√6 = 2√3, √3√6 = 3√2.
+
+    >>> _multiply(SQRT2.parts, SQRT6.parts) == (0, 0, 2, 0)
+    True
+    """
     a, b, c, d = x
     e, f, g, h = y
     return (a * e + 2 * b * f + 3 * c * g + 6 * d * h,
@@ -259,7 +263,11 @@ def _multiply(x: tuple[Fraction, ...], y: tuple[Fraction, ...]) -> tuple[Fractio
 
 def _inverse(x: tuple[Fraction, ...]) -> tuple[Fraction, ...]:
     """1/x through conjugates: x·x̄ (√2 → −√2) lies in Q(√3), and multiplying that by its
-    own conjugate (√3 → −√3) leaves a rational norm, non-zero for x ≠ 0."""
+    own conjugate (√3 → −√3) leaves a rational norm, non-zero for x ≠ 0.
+
+    >>> _inverse((Fraction(1), Fraction(1), Fraction(0), Fraction(0))) == (-1, 1, 0, 0)
+    True
+    """
     if not any(x):
         raise ZeroDivisionError("division by zero")
     a, b, c, d = x
@@ -272,7 +280,11 @@ def _inverse(x: tuple[Fraction, ...]) -> tuple[Fraction, ...]:
 
 
 def _sign_q3(u: Fraction, v: Fraction) -> int:
-    """The sign of u + v√3, exactly: when the signs differ, the larger square wins."""
+    """The sign of u + v√3, exactly: when the signs differ, the larger square wins.
+
+    >>> _sign_q3(Fraction(-2), Fraction(1)), _sign_q3(Fraction(-1), Fraction(1))
+    (-1, 1)
+    """
     su, sv = (u > 0) - (u < 0), (v > 0) - (v < 0)
     if su == sv or sv == 0:
         return su
@@ -372,7 +384,11 @@ _COS_FIRST_QUADRANT: dict[int, Number] = {
 
 
 def _multiple_of_15(angle: Any) -> int | None:
-    """The angle in whole degrees when it is an exact multiple of 15°, else None."""
+    """The angle in whole degrees when it is an exact multiple of 15°, else None.
+
+    >>> _multiple_of_15(45.0), _multiple_of_15(Fraction(15, 2)), _multiple_of_15(-30)
+    (45, None, -30)
+    """
     if isinstance(angle, bool):
         raise TypeError("an angle is a number, not a boolean")
     if isinstance(angle, float):

@@ -73,20 +73,32 @@ _AXIS_TEXT: Mapping[str, tuple[str, str]] = {
 # --- reading operations -----------------------------------------------------------------
 
 def _translate(spec: Mapping[str, Any], where: str) -> Operation:
+    """``{translate: [tx, ty]}``.
+
+    >>> _translate({"translate": [2, 1]}, "op").text
+    'translate by (2, 1)'
+    """
     t = vector(spec["translate"], 2, f"{where}.translate")
     return Operation("translate", (t,), f"translate by {show_point(t)}",
                      "x' = x + tx, y' = y + ty")
 
 
 def _pivot(spec: Mapping[str, Any], where: str) -> tuple[Any, ...]:
+    """The ``about`` point of a rotation or scaling, the origin by default."""
     return vector(spec.get("about", [0, 0]), 2, f"{where}.about")
 
 
 def _where(pivot: tuple[Any, ...]) -> str:
+    """'about (1, 1)' or 'about the origin'."""
     return f"about {show_point(pivot)}" if any(pivot) else "about the origin"
 
 
 def _rotate(spec: Mapping[str, Any], where: str) -> Operation:
+    """``{rotate: θ, direction: ccw | cw, about: [xp, yp]}``.
+
+    >>> _rotate({"rotate": 30, "about": [1, -1]}, "op").rule
+    "x' = 1 + (x − 1)·cos θ − (y + 1)·sin θ, y' = -1 + (x − 1)·sin θ + (y + 1)·cos θ"
+    """
     angle = number(spec["rotate"], f"{where}.rotate")
     turn, pivot = direction(spec, where), _pivot(spec, where)
     x, y = offset_text("x", pivot[0]), offset_text("y", pivot[1])
@@ -100,6 +112,11 @@ def _rotate(spec: Mapping[str, Any], where: str) -> Operation:
 
 
 def _scale(spec: Mapping[str, Any], where: str) -> Operation:
+    """``{scale: [sx, sy], about: [xf, yf]}``, or ``scale: s`` for both.
+
+    >>> _scale({"scale": 2}, "op").args
+    ((2, 2), (0, 0))
+    """
     value = spec["scale"]
     if isinstance(value, (list, tuple)):
         factors = vector(value, 2, f"{where}.scale")
@@ -113,6 +130,11 @@ def _scale(spec: Mapping[str, Any], where: str) -> Operation:
 
 
 def _axis_name(value: Any, where: str) -> str:
+    """A reflection axis as written ('y = -x', 'Y'), in its canonical form.
+
+    >>> _axis_name("y = −x", "op"), _axis_name("X", "op")
+    ('y=-x', 'x')
+    """
     text = str(value).replace(" ", "").replace("−", "-").lower()
     if text not in AXES_2D:
         raise SolverError(f"{where}: reflect about {value!r}? expected one of "
@@ -121,7 +143,11 @@ def _axis_name(value: Any, where: str) -> str:
 
 
 def _line(value: Any, where: str) -> tuple[tuple[Any, Any, Any], str, str]:
-    """A line {m, c} (y = m·x + c) or {x: k}: as a·x + b·y + c = 0, its text and rule."""
+    """A line {m, c} (y = m·x + c) or {x: k}: as a·x + b·y + c = 0, its text and rule.
+
+    >>> _line({"m": 1, "c": 2}, "op")[:2], _line({"x": 3}, "op")[:2]
+    (((1, -1, 2), 'the line y = x + 2'), ((1, 0, -3), 'the line x = 3'))
+    """
     if not isinstance(value, Mapping) or not value:
         raise SolverError(f"{where}.line must be {{m: slope, c: intercept}} or {{x: k}}")
     unknown = set(value) - {"m", "c", "x"}
@@ -144,6 +170,11 @@ def _line(value: Any, where: str) -> tuple[tuple[Any, Any, Any], str, str]:
 
 
 def _reflect(spec: Mapping[str, Any], where: str) -> Operation:
+    """``{reflect: axis}``, ``{reflect: {axis: ...}}`` or ``{reflect: {line: ...}}``.
+
+    >>> _reflect({"reflect": {"axis": "y=x"}}, "op").args
+    ('line', 1, -1, 0)
+    """
     value = spec["reflect"]
     if isinstance(value, Mapping):
         if set(value) == {"axis"}:
@@ -161,6 +192,11 @@ def _reflect(spec: Mapping[str, Any], where: str) -> Operation:
 
 
 def _shear(spec: Mapping[str, Any], where: str) -> Operation:
+    """``{shear: {x: shx, ref_y: yref}}``, ``{shear: {y: shy, ref_x: xref}}`` or both.
+
+    >>> _shear({"shear": {"x": 0.5, "ref_y": -1}}, "op").text
+    'shear x by 1/2 relative to y = -1'
+    """
     value = spec["shear"]
     if not isinstance(value, Mapping) or not ({"x", "y"} & set(value)) \
             or set(value) - {"x", "y", "ref_x", "ref_y"}:
@@ -203,6 +239,11 @@ def parse(spec: Mapping[str, Any], where: str) -> Operation:
 # --- matrices -----------------------------------------------------------------------------
 
 def _rotation(args: tuple[Any, ...], variant: str) -> Matrix:
+    """T(p)·R(±θ)·T(−p); ``sin_sign`` gives both sin θ terms the same sign.
+
+    >>> _rotation((90, 1, (0, 0)), ""), _rotation((90, 1, (0, 0)), "sin_sign")[1]
+    (((0, -1, 0), (1, 0, 0), (0, 0, 1)), (-1, 0, 0))
+    """
     angle, turn, pivot = args
     if variant == "rotation_direction":
         turn = -turn
@@ -213,17 +254,31 @@ def _rotation(args: tuple[Any, ...], variant: str) -> Matrix:
 
 
 def _scaling(args: tuple[Any, ...], variant: str) -> Matrix:
+    """T(f)·S(sx, sy)·T(−f).
+
+    >>> _scaling(((2, 3), (1, 1)), "")
+    ((2, 0, -1), (0, 3, -2), (0, 0, 1))
+    """
     factors, pivot = args
     return about(scaling(factors), pivot, variant)
 
 
 def _translation(args: tuple[Any, ...], variant: str) -> Matrix:
+    """T(tx, ty); ``translate_sign`` subtracts the offsets.
+
+    >>> _translation(((2, 1),), "translate_sign")[0]
+    (1, 0, -2)
+    """
     (t,) = args
     return translation([-v for v in t] if variant == "translate_sign" else t)
 
 
 def _reflection(args: tuple[Any, ...], variant: str) -> Matrix:
-    """About the line a·x + b·y + c = 0: P' = P − 2(a·x + b·y + c)/(a² + b²)·(a, b)."""
+    """About the line a·x + b·y + c = 0: P' = P − 2(a·x + b·y + c)/(a² + b²)·(a, b).
+
+    >>> _reflection(("line", 1, -1, 2), "")  # y = x + 2: x' = y − 2, y' = x + 2
+    ((0, 1, -2), (1, 0, 2), (0, 0, 1))
+    """
     if args[0] == "origin":
         return ((-1, 0, 0), (0, -1, 0), (0, 0, 1))
     _, a, b, c = args
@@ -236,6 +291,11 @@ def _reflection(args: tuple[Any, ...], variant: str) -> Matrix:
 
 
 def _shearing(args: tuple[Any, ...], variant: str) -> Matrix:
+    """x' = x + shx·(y − yref), y' = y + shy·(x − xref), from the old coordinates.
+
+    >>> _shearing((5, 0, 3, 0), "")
+    ((1, 5, 0), (3, 1, 0), (0, 0, 1))
+    """
     shx, yref, shy, xref = args
     if variant == "shear_no_ref":
         yref = xref = 0

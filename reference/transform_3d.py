@@ -69,13 +69,22 @@ _SHEARED = {"x": (1, 2), "y": (0, 2), "z": (0, 1)}
 # --- reading operations -----------------------------------------------------------------
 
 def _translate(spec: Mapping[str, Any], where: str) -> Operation:
+    """``{translate: [tx, ty, tz]}``.
+
+    >>> _translate({"translate": [10, 20, 5]}, "op").args
+    ((10, 20, 5),)
+    """
     t = vector(spec["translate"], 3, f"{where}.translate")
     return Operation("translate", (t,), f"translate by {show_point(t)}",
                      "x' = x + tx, y' = y + ty, z' = z + tz")
 
 
 def _axis_rule(label: str, turn: int, point: tuple[Any, ...]) -> str:
-    """Rz: x' = x·cos θ − y·sin θ, y' = x·sin θ + y·cos θ, z' = z (and cyclically)."""
+    """Rz: x' = x·cos θ − y·sin θ, y' = x·sin θ + y·cos θ, z' = z (and cyclically).
+
+    >>> _axis_rule("y", -1, (0, 0, 0))
+    "z' = z·cos θ + x·sin θ, x' = −z·sin θ + x·cos θ, y' = y"
+    """
     i, j = _TURNS[label]
     a, b = AXES[i], AXES[j]
     da, db = offset_text(a, point[i]), offset_text(b, point[j])
@@ -89,6 +98,11 @@ def _axis_rule(label: str, turn: int, point: tuple[Any, ...]) -> str:
 
 
 def _rotate(spec: Mapping[str, Any], where: str) -> Operation:
+    """``{rotate: θ, axis: x | y | z, about: [...]}`` or ``axis: {through: [p1, p2]}``.
+
+    >>> _rotate({"rotate": 30, "axis": {"through": [[0, 0, 0], [0, 0, 2]]}}, "op").args[3]
+    (0, 0, 2)
+    """
     angle = number(spec["rotate"], f"{where}.rotate")
     turn = direction(spec, where)
     axis = spec.get("axis")
@@ -124,6 +138,11 @@ def _rotate(spec: Mapping[str, Any], where: str) -> Operation:
 
 
 def _scale(spec: Mapping[str, Any], where: str) -> Operation:
+    """``{scale: [sx, sy, sz], about: [...]}``, or ``scale: s`` for all three.
+
+    >>> _scale({"scale": [3, 2, 4]}, "op").text
+    'scale by (sx, sy, sz) = (3, 2, 4) about the origin'
+    """
     value = spec["scale"]
     if isinstance(value, (list, tuple)):
         factors = vector(value, 3, f"{where}.scale")
@@ -138,6 +157,11 @@ def _scale(spec: Mapping[str, Any], where: str) -> Operation:
 
 
 def _reflect(spec: Mapping[str, Any], where: str) -> Operation:
+    """``{reflect: xy | yz | xz}`` or ``{reflect: {plane: ...}}``.
+
+    >>> _reflect({"reflect": {"plane": "yz"}}, "op").rule
+    "x' = −x, y' = y, z' = z"
+    """
     value = spec["reflect"]
     if isinstance(value, Mapping) and set(value) == {"plane"}:
         value = value["plane"]
@@ -152,6 +176,11 @@ def _reflect(spec: Mapping[str, Any], where: str) -> Operation:
 
 
 def _shear(spec: Mapping[str, Any], where: str) -> Operation:
+    """``{shear: {z: [shx, shy], ref: zref}}`` (and likewise relative to x or y).
+
+    >>> _shear({"shear": {"z": [2, 1], "ref": 1}}, "op").rule
+    "x' = x + shx·(z − 1), y' = y + shy·(z − 1), z' = z"
+    """
     value = spec["shear"]
     axes = [a for a in AXES if isinstance(value, Mapping) and a in value]
     if not isinstance(value, Mapping) or len(axes) != 1 or set(value) - {*AXES, "ref"}:
@@ -184,11 +213,20 @@ def parse(spec: Mapping[str, Any], where: str) -> Operation:
 # --- matrices -----------------------------------------------------------------------------
 
 def _homogeneous(m: list[list[Any]]) -> Matrix:
+    """A 3×3 linear part as a 4×4 homogeneous matrix.
+
+    >>> _homogeneous([[1, 0, 0], [0, 1, 0], [0, 0, 1]])[3]
+    (0, 0, 0, 1)
+    """
     return tuple(tuple(normalize(v) for v in (*r, 0)) for r in m) + ((0, 0, 0, 1),)
 
 
 def _rotation(args: tuple[Any, ...], variant: str) -> Matrix:
-    """Rodrigues' formula about the unit vector of v: exact in Q(√2, √3) when |v| is."""
+    """Rodrigues' formula about the unit vector of v: exact in Q(√2, √3) when |v| is.
+
+    >>> _rotation((90, 1, (0, 0, 0), (1, 1, 0), None), "")[0][:3]
+    (Fraction(1, 2), Fraction(1, 2), Surd<√2/2>)
+    """
     angle, turn, point, v, label = args
     if variant == "rotation_direction":
         turn = -turn
@@ -207,21 +245,41 @@ def _rotation(args: tuple[Any, ...], variant: str) -> Matrix:
 
 
 def _scaling(args: tuple[Any, ...], variant: str) -> Matrix:
+    """T(f)·S(sx, sy, sz)·T(−f).
+
+    >>> _scaling(((2, 2, 2), (1, 1, 1)), "")[0]
+    (2, 0, 0, -1)
+    """
     factors, pivot = args
     return about(scaling(factors), pivot, variant)
 
 
 def _translation(args: tuple[Any, ...], variant: str) -> Matrix:
+    """T(tx, ty, tz); ``translate_sign`` subtracts the offsets.
+
+    >>> _translation(((1, 2, 3),), "")[2]
+    (0, 0, 1, 3)
+    """
     (t,) = args
     return translation([-v for v in t] if variant == "translate_sign" else t)
 
 
 def _reflection(args: tuple[Any, ...], variant: str) -> Matrix:
+    """The identity with the flipped axis negated.
+
+    >>> _reflection((2,), "")[2]
+    (0, 0, -1, 0)
+    """
     (flipped,) = args
     return scaling([-1 if i == flipped else 1 for i in range(3)])
 
 
 def _shearing(args: tuple[Any, ...], variant: str) -> Matrix:
+    """The two other coordinates move by their factor times (axis − ref).
+
+    >>> _shearing((2, (2, 1), 1), "")[:2]
+    ((1, 0, 2, -2), (0, 1, 1, -1))
+    """
     axis, factors, ref = args
     if variant == "shear_no_ref":
         ref = 0

@@ -240,7 +240,7 @@ def _outside(p: Params, xw: Any, yw: Any) -> bool:
 def explain(before: State | None, after: State) -> str:
     """The mapping formulas with this point's numbers.
 
-    >>> explain(None, first(prepare(_EXAMPLE, {})))[:58]
+    >>> explain(None, first(prepare(_EXAMPLE, {})))[:57]
     'P: xv = xvmin + (xw − xwmin)·sx = 30 + (30 − 20)·1/2 = 35'
     """
     p = after.params

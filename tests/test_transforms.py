@@ -325,6 +325,35 @@ def test_composite_is_the_steps_one_by_one_and_row_is_the_transpose(problem_):
             c["matrix"])
 
 
+@st.composite
+def problems_3d(draw):
+    points = draw(st.dictionaries(st.sampled_from(["A", "B"]), POINT3, min_size=1))
+    ops = draw(st.lists(st.one_of(
+        st.builds(lambda t: {"translate": t}, POINT3),
+        st.builds(lambda a, axis, p: {"rotate": a, "axis": axis, "about": p}, ANGLE,
+                  st.sampled_from("xyz"), POINT3),
+        st.builds(lambda a, ends: {"rotate": a, "axis": {"through": ends}}, ANGLE,
+                  st.sampled_from([[[0, 0, 0], [1, 1, 1]], [[1, 2, 3], [1, 3, 4]]])),
+        st.builds(lambda s, p: {"scale": s, "about": p}, st.lists(NONZERO, min_size=3,
+                                                                  max_size=3), POINT3),
+        st.builds(lambda plane: {"reflect": plane}, st.sampled_from(["xy", "yz", "xz"])),
+        st.builds(lambda f, axis, ref: {"shear": {axis: f, "ref": ref}},
+                  st.lists(NONZERO, min_size=2, max_size=2), st.sampled_from("xyz"), INT),
+    ), min_size=1, max_size=3))
+    return {"points": points, "operations": ops}
+
+
+@settings(max_examples=60, deadline=None)
+@given(problems_3d())
+def test_3d_composite_is_the_steps_one_by_one(problem_):
+    column = solve(T3, problem_)
+    row = solve(T3, problem_, {"convention": "row"})
+    assert row.result["composite"] == transpose(column.result["composite"])
+    for name, start in problem_["points"].items():
+        assert apply(column.result["composite"], start) == column.result["points"][name]
+        assert apply_row(start, row.result["composite"]) == column.result["points"][name]
+
+
 # --- follow-through: the state machine ------------------------------------------------------
 
 MY_PROBLEMS = sorted(p for p in (Path(__file__).resolve().parent.parent / "problems").rglob(
@@ -418,6 +447,14 @@ MISTAKES = [
     ("transposed_matrix", "u2-q08-translate-triangle-2-1",
      "step,point,x,y\n1,A,12,11\n1,B,17,16\n1,C,22,11\n\nmatrix 1\n1,0,0\n0,1,0\n2,1,1\n",
      [1]),
+    # the row-form matrix multiplied as a column: the translation is lost (w = 2x + y + 1);
+    # B and C then follow from the student's own matrix (carried), so only row 1 is wrong
+    ("transposed_matrix", "u2-q08-translate-triangle-2-1",
+     "step,point,x,y\n1,A,10,10\n1,B,15,15\n1,C,20,10\n\nmatrix 1\n1,0,0\n0,1,0\n2,1,1\n",
+     [1]),
+    # Rz(−90°) for Rz(90°)
+    ("rotation_direction", "u2-q16-rotate-3d-90-about-z",
+     "step,point,x,y,z\n1,P,5,-5,5\n", [1]),
     # translate first, then rotate: the order reversed
     ("reversed_composition", None,
      "step,point,x,y\n1,P,3,0\n2,P,0,3\n", [1, 2]),

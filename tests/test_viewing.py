@@ -147,7 +147,7 @@ def test_no_mistake_in_a_right_answer_and_each_mistake_has_a_rule():
 CASES = [
     # Q3's first formula as printed ((xw − xvmin)/(xvmax − xvmin) on the window's side)
     # gives xv = xw: every xv is wrong, every yv and the setup right.
-    ("u3-q03.csv", "u3-q03-window-to-viewport-mapping", ["wrong"] * 3, "2.4"),
+    ("u3-q03.csv", "u3-q03-window-to-viewport-mapping", ["wrong"] * 3, "2"),
     # Q4's VT = T·S·T1 with row vectors: right.
     ("u3-q04.json", "u3-q04-workstation-row-convention", ["correct"] * 2, "6"),
     # Q5's step-by-step formulas: right.
