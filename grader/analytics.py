@@ -131,6 +131,8 @@ def participants(result: ClassResult) -> list[StudentOutcome]:
 
 @dataclass(frozen=True)
 class Distribution:
+    """The histogram of totals: a count and a label per bin."""
+
     counts: tuple[int, ...]
     labels: tuple[str, ...]
     counted: int            # students in the histogram
@@ -161,6 +163,8 @@ def distribution(result: ClassResult, bins: int = 10) -> Distribution:
 
 @dataclass(frozen=True)
 class ProblemStats:
+    """One problem's statistics; None where undefined (no answers, too few students)."""
+
     problem: str
     title: str
     max_score: Fraction
@@ -257,6 +261,8 @@ def problem_stats(result: ClassResult) -> list[ProblemStats]:
 
 @dataclass(frozen=True)
 class Heatmap:
+    """Where a problem's graded answers went wrong: reference rows × fields."""
+
     problem: str
     rows: tuple[str, ...]           # one label per reference row
     fields: tuple[str, ...]
@@ -317,7 +323,9 @@ def row_label(row: dict, index: int) -> str:
 def heatmap(result: ClassResult, problem_id: str) -> Heatmap:
     """For each reference row × shown field, the share of graded students whose cell was
     wrong (or missing), from `ProblemOutcome.cells`."""
-    problem = next(p for p in result.problems if p.id == problem_id)
+    problem = next((p for p in result.problems if p.id == problem_id), None)
+    if problem is None:
+        raise KeyError(f"no problem {problem_id!r} in this class")
     fields = heatmap_fields(problem)
     decisions = _decisions(problem)
     rows = [dict(r) for r in problem.trace.rows]
@@ -344,6 +352,8 @@ def heatmap(result: ClassResult, problem_id: str) -> Heatmap:
 
 @dataclass(frozen=True)
 class StudentLink:
+    """A student with a diagnosis on a problem, and the link to that part of the report."""
+
     student: str
     link: str
     problem: str
@@ -351,6 +361,8 @@ class StudentLink:
 
 @dataclass(frozen=True)
 class DiagnosisCount:
+    """One diagnosis code over the class."""
+
     code: str
     count: int                          # students with the diagnosis, on any problem
     problems: tuple[tuple[str, int], ...]   # (problem id, students), in problem order

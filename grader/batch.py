@@ -379,14 +379,21 @@ def grade_folder(problem_paths: Sequence[str | Path], submissions: str | Path, *
     students = read_roster(roster) if roster is not None else None
     if source.is_file() and source.suffix.lower() == ".zip":
         from grader.archive import extract
+        from grader.lms.downloads import mark_late, read_download
 
         with tempfile.TemporaryDirectory(prefix="grader-") as tmp:
             refused = extract(source, tmp)
-            found, records = discover(Path(tmp), by_id)
-            records += [FileRecord(r.name, None, None, "ignored", f"refused: {r.reason}")
-                        for r in refused]
-            return grade_class(problems, found, records, roster=students, jobs=jobs,
-                               reports=reports, progress=progress, source=str(source))
+            # a Canvas or Moodle download: ids, names and the late flag from its naming
+            download = read_download(source, Path(tmp), by_id, refused, students)
+            if download is None:
+                found, records = discover(Path(tmp), by_id)
+                records += [FileRecord(r.name, None, None, "ignored", f"refused: {r.reason}")
+                            for r in refused]
+            else:
+                found, records, students = download
+            result = grade_class(problems, found, records, roster=students, jobs=jobs,
+                                 reports=reports, progress=progress, source=str(source))
+            return result if download is None else mark_late(result)
     if not source.is_dir():
         raise UsageError("no such folder or zip file", source=str(source))
     found, records = discover(source, by_id)

@@ -126,7 +126,7 @@ def cmd_grade(args: argparse.Namespace) -> int:
     for f in result.files:
         counts[f.status] = counts.get(f.status, 0) + 1
     summary = ", ".join(f"{n} {status}" for status, n in sorted(counts.items()))
-    print(f"Graded {len(result.students)} students ({summary or 'no files'}).")
+    print(f"Graded {len(result.students)} students; files: {summary or 'none'}.")
     print(f"Reports written to {out}{os.sep}: open {out / 'index.html'}")
     return 0
 

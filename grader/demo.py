@@ -92,8 +92,9 @@ def build_demo_class() -> Path:
 
     if DEMO_CLASS.exists():
         shutil.rmtree(DEMO_CLASS)
-    bank = Path(__file__).resolve().parent.parent / "tests" / "data" / "bank"
-    return build_class(course_problems(), DEMO_CLASS, students=30, bank_answers=bank)
+    data = Path(__file__).resolve().parent.parent / "tests" / "data"
+    return build_class(course_problems(), DEMO_CLASS, students=30,
+                       bank_answers=[data / "bank", data / "unit2", data / "unit3"])
 
 
 if __name__ == "__main__":

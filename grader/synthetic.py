@@ -149,7 +149,7 @@ def answer_text(problem: Problem, rows: Sequence[dict[str, Any]], fmt: str) -> s
 
 
 def build_class(problems: Sequence[Problem], target: str | Path, *, students: int = 30,
-                seed: int = 2026, bank_answers: Path | None = None) -> Path:
+                seed: int = 2026, bank_answers: Sequence[Path] = ()) -> Path:
     """Write a class of ``students`` into ``target`` (a folder per student) and a roster
     ``roster.csv`` beside it; return the submissions folder."""
     rng = random.Random(seed)
@@ -174,15 +174,19 @@ def build_class(problems: Sequence[Problem], target: str | Path, *, students: in
             else:
                 text = answer_text(problem, answer_rows(problem, persona, rng), fmt)
             (folder / f"{problem.id}.{fmt}").write_text(text, encoding="utf-8")
-    if bank_answers is not None and bank_answers.is_dir():
-        # The question bank's own worked answers, as one more student.
+    if bank_answers:
+        # The question bank's own worked answers (files named u1-q13b.csv and so on), as
+        # one more student.
+        from grader.batch import match_problem
+
+        by_id = {p.id: p for p in problems}
         folder = subs / "worked-answers"
         folder.mkdir(exist_ok=True)
-        by_short = {p.id.split("-")[1]: p for p in problems if p.id.startswith("u1-")}
-        for path in sorted(bank_answers.iterdir()):
-            short = path.stem.split("-")[-1]
-            if short in by_short:
-                (folder / f"{by_short[short].id}{path.suffix}").write_bytes(path.read_bytes())
+        for directory in bank_answers:
+            for path in sorted(Path(directory).glob("u*-q*.*")):
+                pid = match_problem(path.stem, by_id)
+                if pid is not None:
+                    (folder / f"{pid}{path.suffix}").write_bytes(path.read_bytes())
         roster.append("worked-answers,Question bank (worked answers),,A")
     (target / "roster.csv").write_text("\n".join(roster) + "\n", encoding="utf-8")
     return subs

@@ -202,7 +202,7 @@ def test_the_grade_command_writes_the_reports(tmp_path, capsys):
                  str(make_class(tmp_path)), "--out", str(out), "--jobs", "2"])
     assert code == 0
     printed = capsys.readouterr()
-    assert "Graded 3 students" in printed.out and str(out) in printed.out
+    assert "Graded 3 students; files:" in printed.out and str(out) in printed.out
     assert "graded 3/3 students" in printed.err
     assert (out / "index.html").exists() and (out / "students" / "ann.html").exists()
 
