@@ -57,6 +57,58 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--jobs", type=int, metavar="N", help="processes (default: the cores)")
     p.set_defaults(run=cmd_grade)
 
+    p = sub.add_parser("export", help="grades in an LMS's import format")
+    p.add_argument("--results", required=True, metavar="DIR", help="a grade output folder")
+    p.add_argument("--to", required=True, choices=("canvas", "moodle", "blackboard"))
+    p.add_argument("--gradebook", metavar="FILE",
+                   help="the LMS's own gradebook export to fill in (Canvas)")
+    p.add_argument("--column", metavar="NAME", help="the gradebook column to fill")
+    p.add_argument("--moodle-id", default="email", choices=("email", "username", "idnumber"),
+                   help="how Moodle identifies students (default email)")
+    p.add_argument("--problem", metavar="ID", help="export one problem's score, not the total")
+    p.add_argument("--scale-to", type=float, metavar="POINTS", help="rescale to N points")
+    p.add_argument("--bom", action="store_true", help="start the file with a UTF-8 BOM (Excel)")
+    p.add_argument("-o", "--output", required=True, metavar="FILE", help="'-' for stdout")
+    p.set_defaults(run=cmd_export)
+
+    p = sub.add_parser("upload", help="post grades to an LMS (canvas)")
+    up = p.add_subparsers(dest="lms", metavar="LMS", parser_class=_Parser)
+    up.required = True
+    c = up.add_parser("canvas", help="post grades and a feedback comment via Canvas's API")
+    c.add_argument("--results", required=True, metavar="DIR", help="a grade output folder")
+    c.add_argument("--api-url", required=True, metavar="URL", help="e.g. https://canvas.example.edu")
+    c.add_argument("--course", required=True, metavar="ID")
+    c.add_argument("--assignment", required=True, metavar="ID")
+    c.add_argument("--token-env", default="CANVAS_TOKEN", metavar="VAR",
+                   help="the environment variable holding the API token (default CANVAS_TOKEN)")
+    c.add_argument("--dry-run", action="store_true", help="print what would be sent; send nothing")
+    c.add_argument("--missing-as-zero", action="store_true",
+                   help="post 0 for students with no submission (default: skip them)")
+    c.add_argument("--no-comments", action="store_true", help="post grades only")
+    c.set_defaults(run=cmd_upload_canvas)
+
+    p = sub.add_parser("gradescope", help="run as a Gradescope autograder")
+    p.add_argument("--problems", default="/autograder/source/problems", metavar="PATH")
+    p.add_argument("--submission", default="/autograder/submission", metavar="DIR")
+    p.add_argument("--results", default="/autograder/results/results.json", metavar="FILE")
+    p.add_argument("--visibility", choices=("visible", "hidden", "after_due_date",
+                                            "after_published"))
+    p.set_defaults(run=cmd_gradescope)
+
+    p = sub.add_parser("gradescope-bundle", help="build a Gradescope autograder zip")
+    p.add_argument("--problems", nargs="+", required=True, metavar="PATH")
+    p.add_argument("-o", "--output", required=True, metavar="ZIP")
+    p.add_argument("--source", metavar="DIR", help="this package's source (default: found)")
+    p.add_argument("--visibility", default="visible",
+                   choices=("visible", "hidden", "after_due_date", "after_published"))
+    p.set_defaults(run=cmd_gradescope_bundle)
+
+    p = sub.add_parser("prairielearn", help="run as a PrairieLearn external grader")
+    p.add_argument("--problems", default="/grade/tests", metavar="PATH")
+    p.add_argument("--submission", default="/grade/student", metavar="DIR")
+    p.add_argument("--results", default="/grade/results/results.json", metavar="FILE")
+    p.set_defaults(run=cmd_prairielearn)
+
     p = sub.add_parser("validate", help="check problem files (files and folders)")
     p.add_argument("paths", nargs="+", metavar="PATH")
     p.set_defaults(run=cmd_validate)
@@ -152,6 +204,70 @@ def _progress(stream):  # noqa: ANN001, ANN202 - a small closure over the stream
             stream.flush()
 
     return report
+
+
+def cmd_export(args: argparse.Namespace) -> int:
+    from grader.lms.export import export, export_file, read_results
+
+    def warn(line: str) -> None:
+        print(f"grader: warning: {line}", file=sys.stderr)
+
+    options = {"moodle_id": args.moodle_id, "problem": args.problem, "scale_to": args.scale_to,
+               "bom": args.bom, "warn": warn}
+    if args.output == "-":
+        gradebook = None
+        if args.gradebook:
+            try:
+                gradebook = Path(args.gradebook).read_bytes()
+            except OSError as exc:
+                raise UsageError(f"cannot read the gradebook: {exc.strerror or exc}",
+                                 source=args.gradebook) from None
+        data = export(read_results(args.results), args.to, gradebook=gradebook,
+                      column=args.column, gradebook_name=args.gradebook or "gradebook",
+                      **options)
+        sys.stdout.buffer.write(data)
+        sys.stdout.flush()
+        return 0
+    path = export_file(args.results, args.to, args.output, gradebook=args.gradebook,
+                       column=args.column, **options)
+    print(f"wrote {path}", file=sys.stderr)
+    return 0
+
+
+def cmd_upload_canvas(args: argparse.Namespace) -> int:
+    from grader.lms.canvas_api import read_results, upload
+
+    token = os.environ.get(args.token_env, "")
+    report = upload(read_results(args.results), api_url=args.api_url, course=args.course,
+                    assignment=args.assignment, token=token, dry_run=args.dry_run,
+                    missing_as_zero=args.missing_as_zero, comments=not args.no_comments)
+    del report  # upload() printed its progress and summary
+    return 0
+
+
+def cmd_gradescope(args: argparse.Namespace) -> int:
+    from grader.lms.gradescope import run_gradescope
+
+    run_gradescope(args.problems, args.submission, args.results, visibility=args.visibility,
+                   log=lambda line: print(line, file=sys.stderr))
+    return 0
+
+
+def cmd_gradescope_bundle(args: argparse.Namespace) -> int:
+    from grader.lms.gradescope import build_bundle
+
+    path = build_bundle(args.problems, args.output, package_source=args.source,
+                        visibility=args.visibility)
+    print(f"wrote {path}: upload it as the assignment's autograder")
+    return 0
+
+
+def cmd_prairielearn(args: argparse.Namespace) -> int:
+    from grader.lms.prairielearn import run_prairielearn
+
+    run_prairielearn(args.problems, args.submission, args.results,
+                     log=lambda line: print(line, file=sys.stderr))
+    return 0  # PrairieLearn reads results.json only after a clean exit
 
 
 def cmd_validate(args: argparse.Namespace) -> int:

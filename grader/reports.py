@@ -69,6 +69,7 @@ def results_document(result: ClassResult, *, generated_at: str) -> dict[str, Any
             "name": s.student.name,
             **{k: getattr(s.student, k) for k in ("email", "section", "sis_id", "login_id")
                if getattr(s.student, k)},
+            **({"extra": dict(sorted(s.student.extra.items()))} if s.student.extra else {}),
             "total": number(s.total),
             "max_total": number(s.max_total),
             "status": s.status,
