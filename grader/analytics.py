@@ -67,8 +67,11 @@ def variance(values: Sequence[Fraction]) -> Fraction:
     ...           Fraction(5), Fraction(7), Fraction(9)])
     Fraction(4, 1)
     """
-    m = mean(values)
-    return sum(((v - m) ** 2 for v in values), Fraction(0)) / len(values)
+    # scores have a few decimals at most: sums of them stay small exact fractions
+    n = len(values)
+    total = sum(values, Fraction(0))
+    squares = sum((v * v for v in values), Fraction(0))
+    return (squares * n - total * total) / (n * n)
 
 
 def sqrt(value: Fraction) -> float:
@@ -93,15 +96,15 @@ def correlation(xs: Sequence[Fraction], ys: Sequence[Fraction]) -> float | None:
     """
     if len(xs) != len(ys) or len(xs) < 3:
         return None
-    mx, my = mean(xs), mean(ys)
-    sxy = sum(((x - mx) * (y - my) for x, y in zip(xs, ys)), Fraction(0))
-    sxx = sum(((x - mx) ** 2 for x in xs), Fraction(0))
-    syy = sum(((y - my) ** 2 for y in ys), Fraction(0))
-    if sxx == 0 or syy == 0:
+    if len(set(xs)) < 2 or len(set(ys)) < 2:  # no spread: decided exactly
         return None
-    # r = sxy / sqrt(sxx * syy); r² is exact, only the root is not
-    r = sqrt(sxy * sxy / (sxx * syy))
-    return min(1.0, r) if sxy > 0 else max(-1.0, -r)
+    import numpy as np
+
+    x = np.array([float(v) for v in xs])
+    y = np.array([float(v) for v in ys])
+    dx, dy = x - x.mean(), y - y.mean()
+    r = float(np.dot(dx, dy) / np.sqrt(np.dot(dx, dx) * np.dot(dy, dy)))
+    return min(1.0, max(-1.0, r))
 
 
 def percent(part: Fraction, whole: Fraction) -> Fraction:
@@ -195,11 +198,14 @@ def _group_weights(totals: Sequence[Fraction], size: int) -> list[Fraction]:
     [Fraction(1, 1), Fraction(1, 2), Fraction(1, 2), Fraction(0, 1)]
     """
     weights = [Fraction(0)] * len(totals)
+    by_value: dict[Fraction, list[int]] = {}
+    for i, t in enumerate(totals):  # one pass: the class's totals grouped by value
+        by_value.setdefault(t, []).append(i)
     left = size
-    for value in sorted(set(totals), reverse=True):
+    for value in sorted(by_value, reverse=True):
         if left <= 0:
             break
-        tied = [i for i, t in enumerate(totals) if t == value]
+        tied = by_value[value]
         share = Fraction(min(left, len(tied)), len(tied))
         for i in tied:
             weights[i] = share
@@ -383,9 +389,8 @@ def diagnosis_counts(result: ClassResult) -> list[DiagnosisCount]:
             for code in sorted(set(o.codes)):
                 found.setdefault(code, []).append(StudentLink(s.student.id,
                                                               report_link(s, pid), pid))
-            for d in (o.doc or {}).get("diagnoses", ()):
-                texts = messages.setdefault(str(d.get("code")), {})
-                text = str(d.get("message", ""))
+            for code, text in zip(o.codes, o.messages):
+                texts = messages.setdefault(code, {})
                 texts[text] = texts.get(text, 0) + 1
     counts = []
     for code, links in found.items():

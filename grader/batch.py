@@ -76,6 +76,13 @@ class ProblemOutcome:
     max_score: Fraction = Fraction(0)
     cells: tuple[tuple[int, str], ...] = ()   # (reference row, field) marked wrong
     codes: tuple[str, ...] = ()
+    messages: tuple[str, ...] = ()          # each diagnosis's message, as ``codes``
+    doc_json: str = ""  # ``doc`` as JSON text: made in the worker, spliced into results.json
+
+    def document(self) -> Mapping[str, Any] | None:
+        if self.doc is not None:
+            return self.doc
+        return json.loads(self.doc_json) if self.doc_json else None
 
 
 @dataclass(frozen=True)
@@ -263,9 +270,10 @@ def grade_submission(problem: Problem, sub: Submission) -> tuple[ProblemOutcome,
     cells = tuple(sorted({(s.reference, name) for s in result.steps if s.reference is not None
                           for name, v in s.fields.items()
                           if name not in ("k", "region") and not v.ok}))
-    outcome = ProblemOutcome(problem.id, result_document(result), "graded", "",
-                             result.score, result.max_score, cells,
-                             tuple(d.code for d in result.diagnoses))
+    doc_json = json.dumps(result_document(result), ensure_ascii=False, separators=(",", ":"))
+    outcome = ProblemOutcome(problem.id, None, "graded", "", result.score, result.max_score,
+                             cells, tuple(d.code for d in result.diagnoses),
+                             tuple(d.message for d in result.diagnoses), doc_json)
     return outcome, result
 
 

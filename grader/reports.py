@@ -52,12 +52,58 @@ def grades_csv(result: ClassResult) -> str:
 
 
 def _problem_entry(outcome: ProblemOutcome) -> Mapping[str, Any]:
-    if outcome.status == "graded" and outcome.doc is not None:
-        return outcome.doc
+    doc = outcome.document() if outcome.status == "graded" else None
+    if doc is not None:
+        return doc
     return {"status": outcome.status, "reason": outcome.reason or outcome.status}
 
 
-def results_document(result: ClassResult, *, generated_at: str) -> dict[str, Any]:
+def _dump(value: Any) -> str:
+    return json.dumps(value, ensure_ascii=False, separators=(",", ":"))
+
+
+def _entry_text(outcome: ProblemOutcome) -> str:
+    """A problem's entry as JSON text: the worker's own text where it made one."""
+    if outcome.status == "graded" and outcome.doc is None and outcome.doc_json:
+        return outcome.doc_json
+    return _dump(_problem_entry(outcome))
+
+
+def _student_head(s: Any) -> dict[str, Any]:
+    return {
+        "student": s.student.id,
+        "name": s.student.name,
+        **{k: getattr(s.student, k) for k in ("email", "section", "sis_id", "login_id")
+           if getattr(s.student, k)},
+        **({"extra": dict(sorted(s.student.extra.items()))} if s.student.extra else {}),
+        "total": number(s.total),
+        "max_total": number(s.max_total),
+        "status": s.status,
+        "report": f"students/{s.report_name}",
+    }
+
+
+def results_text(result: ClassResult, *, generated_at: str) -> str:
+    """``results.json``: one line per student and per file, built from the JSON text each
+    worker made (parsing and re-encoding every answer's object would double the time)."""
+    head = results_document(result, generated_at=generated_at, students=False)
+    lines = ["{" + ",\n".join(f"{_dump(k)}:{_dump(v)}" for k, v in head.items()
+                               if k != "files") + ","]
+    students = []
+    for s in result.students:
+        problems = ",".join(f"{_dump(pid)}:{_entry_text(o)}" for pid, o in s.problems.items())
+        students.append(_dump(_student_head(s))[:-1] + ',"problems":{' + problems + "}}")
+    lines.append('"students":[')
+    lines.append(",\n".join(students))
+    lines.append('],\n"files":[')
+    lines.append(",\n".join(_dump(f) for f in head["files"]))
+    lines.append("]}")
+    return "\n".join(lines) + "\n"
+
+
+def results_document(result: ClassResult, *, generated_at: str,
+                     students: bool = True) -> dict[str, Any]:
+    """``results.json`` as a Python object (SPEC.md, "Outputs of grade")."""
     return {
         "generated_at": generated_at,
         "grader": f"cg-grader {__version__}",
@@ -65,17 +111,9 @@ def results_document(result: ClassResult, *, generated_at: str) -> dict[str, Any
         "problems": [{"id": p.id, "title": p.title, "max_score": number(p.marks)}
                      for p in result.problems],
         "students": [{
-            "student": s.student.id,
-            "name": s.student.name,
-            **{k: getattr(s.student, k) for k in ("email", "section", "sis_id", "login_id")
-               if getattr(s.student, k)},
-            **({"extra": dict(sorted(s.student.extra.items()))} if s.student.extra else {}),
-            "total": number(s.total),
-            "max_total": number(s.max_total),
-            "status": s.status,
-            "report": f"students/{s.report_name}",
+            **_student_head(s),
             "problems": {pid: _problem_entry(o) for pid, o in s.problems.items()},
-        } for s in result.students],
+        } for s in result.students] if students else [],
         "files": [{"path": f.path, "student": f.student, "problem": f.problem,
                    "status": f.status, "reason": f.reason} for f in result.files],
     }
@@ -119,7 +157,5 @@ def write_reports(result: ClassResult, out: str | Path, *, generated_at: str | N
             write_atomic(inside(out, f"students/{s.report_name}"), s.report)
         write_atomic(inside(out, "index.html"), index_page(result))
     write_atomic(inside(out, "grades.csv"), grades_csv(result))
-    write_atomic(inside(out, "results.json"),
-                 json.dumps(results_document(result, generated_at=stamp), indent=2,
-                            ensure_ascii=False) + "\n")
+    write_atomic(inside(out, "results.json"), results_text(result, generated_at=stamp))
     return out

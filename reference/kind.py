@@ -142,10 +142,13 @@ class Kind:
         return weights
 
     def field(self, name: str) -> Field:
-        for f in (*self.setup_fields, *self.step_fields, *self.result_fields):
-            if f.name == name:
-                return f
-        raise KeyError(name)
+        index = self.__dict__.get("_fields")
+        if index is None:  # built once: grading asks for fields many times per row
+            index = {}
+            for f in (*self.result_fields, *self.step_fields, *self.setup_fields):
+                index[f.name] = f
+            object.__setattr__(self, "_fields", index)
+        return index[name]
 
 
 @dataclass(frozen=True)

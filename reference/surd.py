@@ -232,12 +232,15 @@ def _term(magnitude: Fraction, radical: str) -> str:
     return (str(n) if n != 1 else "") + radical + (f"/{d}" if d != 1 else "")
 
 
+_ZERO = Fraction(0)
+
+
 def _parts_of(v: Any) -> tuple[Fraction, ...] | None:
     """The four coefficients of an exact number, or None for anything else."""
     if isinstance(v, Surd):
         return v.parts
     q = _rational(v)
-    return None if q is None else (q, Fraction(0), Fraction(0), Fraction(0))
+    return None if q is None else (q, _ZERO, _ZERO, _ZERO)  # Fractions are immutable
 
 
 def _make(parts: tuple[Fraction, ...]) -> Number:
@@ -334,6 +337,8 @@ def normalize(v: Any) -> Number:
     """
     if isinstance(v, bool):
         raise TypeError("a boolean is not a number")
+    if type(v) is int:
+        return v  # the common case: already plain
     if isinstance(v, float):
         if not math.isfinite(v):
             raise ValueError(f"not a finite number: {v}")
