@@ -169,6 +169,7 @@ def _number(v: Any) -> Fraction | float | None:
 
 
 _EXACT = (int, Fraction)
+_ONE = Fraction(1)
 
 
 def same(got: Any, expected: Any, tolerance: Tolerance, *, rounded_ok: bool = False,
@@ -206,8 +207,9 @@ def same(got: Any, expected: Any, tolerance: Tolerance, *, rounded_ok: bool = Fa
         return False  # an integer answer is exact
     if rounded_ok and isinstance(e, Fraction) and g == math.floor(e + Fraction(1, 2)):
         return True
-    bound = float(tolerance.abs) + float(tolerance.rel) * abs(float(e))
-    return abs(float(g) - float(e)) <= bound + 1e-12
+    ef = float(e)
+    bound = tolerance.bounds[0] + tolerance.bounds[1] * abs(ef)
+    return abs(float(g) - ef) <= bound + 1e-12
 
 
 # --- grading -----------------------------------------------------------------------------
@@ -275,6 +277,8 @@ def _credit(verdicts: Mapping[str, FieldVerdict], follow_through: float) -> Frac
     if not weighted:  # every field is a counter: count them equally
         weighted = [FieldVerdict(v.name, v.expected, v.got, v.status, 1.0)
                     for n, v in verdicts.items() if n not in LABELS] or list(verdicts.values())
+    if all(v.status == "correct" for v in weighted):
+        return _ONE  # most rows: no arithmetic needed
     total = sum(_exact_weight(v.weight) for v in weighted)
     if total == 0:
         return Fraction(0)

@@ -50,6 +50,15 @@ class Tolerance:
     abs: Fraction = Fraction(1, 100)
     rel: Fraction = Fraction(0)
 
+    @property
+    def bounds(self) -> tuple[float, float]:
+        """(abs, rel) as floats, for comparing floats (computed once per tolerance)."""
+        cached = self.__dict__.get("_bounds")
+        if cached is None:
+            cached = (float(self.abs), float(self.rel))
+            object.__setattr__(self, "_bounds", cached)
+        return cached
+
 
 @dataclass(frozen=True)
 class Problem:
