@@ -25,7 +25,7 @@ from dataclasses import dataclass, replace
 from typing import Any
 
 from reference.kind import (
-    POINT_SCHEMA,
+    LINE_GIVEN_SCHEMA,
     Column,
     Field,
     Kind,
@@ -158,12 +158,7 @@ def weights(p: Params, values: Mapping[str, Any]) -> dict[str, float]:
 KIND = Kind(
     name="bresenham_line",
     title="Bresenham line",
-    given_schema={
-        "type": "object",
-        "required": ["start", "end"],
-        "additionalProperties": False,
-        "properties": {"start": POINT_SCHEMA, "end": POINT_SCHEMA},
-    },
+    given_schema=LINE_GIVEN_SCHEMA,
     options_schema={
         "type": "object",
         "additionalProperties": False,

@@ -23,7 +23,7 @@ from fractions import Fraction
 from typing import Any
 
 from reference.kind import (
-    POINT_SCHEMA,
+    LINE_GIVEN_SCHEMA,
     ROUNDING,
     Column,
     Field,
@@ -137,12 +137,7 @@ def weights(p: Params, values: Mapping[str, Any]) -> dict[str, float]:
 KIND = Kind(
     name="dda_line",
     title="DDA line",
-    given_schema={
-        "type": "object",
-        "required": ["start", "end"],
-        "additionalProperties": False,
-        "properties": {"start": POINT_SCHEMA, "end": POINT_SCHEMA},
-    },
+    given_schema=LINE_GIVEN_SCHEMA,
     options_schema={
         "type": "object",
         "additionalProperties": False,

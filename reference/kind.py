@@ -310,3 +310,11 @@ POINT_SCHEMA: Mapping[str, Any] = {
     "minItems": 2,
     "maxItems": 2,
 }
+
+#: the ``given`` of the line kinds: a start and an end point
+LINE_GIVEN_SCHEMA: Mapping[str, Any] = {
+    "type": "object",
+    "required": ["start", "end"],
+    "additionalProperties": False,
+    "properties": {"start": POINT_SCHEMA, "end": POINT_SCHEMA},
+}
