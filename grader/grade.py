@@ -472,8 +472,8 @@ def _message(problem: Problem, status: str, fields: Mapping[str, FieldVerdict],
     for v in wrong:
         if v in point and len(point) == 2:
             continue
-        parts.append(f"{kind.field(v.name).heading} should be {format_value(v.expected)}, "
-                     f"not {shown(v)}")
+        want = "blank" if v.expected is None else format_value(v.expected)
+        parts.append(f"{kind.field(v.name).heading} should be {want}, not {shown(v)}")
     text = "; ".join(parts)
     states = problem.trace.states
     if kind.explain is not None and ref_i < len(states):

@@ -283,8 +283,6 @@ def _ranges(rows: Sequence[int]) -> str:
 
 def result_view(result: GradeResult) -> dict[str, Any]:
     """Plain values a template shows for one graded answer."""
-    from grader.pictures import pixel_grid_svg
-
     kind = result.problem.definition
     present = {n for s in result.steps for n in s.fields}
     columns = [c for c in kind.columns if any(f in present for f in c.fields)]
@@ -296,11 +294,7 @@ def result_view(result: GradeResult) -> dict[str, Any]:
             cells.append({"text": text, "status": status})
         rows.append({"row": s.row if s.row is not None else "—", "status": s.status,
                      "cells": cells, "message": s.message})
-    picture = ""
-    if result.result is not None and result.result.pixels is not None:
-        picture = pixel_grid_svg(result.result.expected, result.result.got,
-                                 title=f"{result.problem.title}: reference and your pixels",
-                                 y_down="grid" in result.problem.given)
+    picture = picture_of(result)
     return {
         "id": result.problem.id,
         "title": result.problem.title,
@@ -326,9 +320,57 @@ def result_view(result: GradeResult) -> dict[str, Any]:
             "lines": result_lines(result),
         },
         "picture": picture,
+        "pixel_picture": 'class="pixels"' in picture[:120],
         "warnings": list(result.warnings),
         "issues": [str(i) for i in result.answer.issues],
     }
+
+
+def picture_of(result: GradeResult) -> str:
+    """The picture a report shows for an answer, chosen by what the problem is about:
+    pixels on a grid, a polygon with its test ray, or points before and after."""
+    from grader.pictures import pixel_grid_svg, polygon_svg, shapes_svg
+
+    problem, verdict = result.problem, result.result
+    given, trace = problem.given, problem.trace
+    try:
+        if verdict is not None and verdict.pixels is not None:
+            return pixel_grid_svg(verdict.expected, verdict.got, y_down="grid" in given,
+                                  title=f"{problem.title}: reference and your pixels")
+        if "polygon" in given and "point" in given:
+            def counted(values: Mapping[str, Any]) -> bool:
+                return values.get("crosses") is True or values.get("contribution") not in (
+                    None, 0)
+
+            ref = [r["edge"] for r in trace.rows if counted(r)]
+            mine = [trace.rows[s.reference]["edge"] for s in result.steps
+                    if s.reference is not None and s.row is not None
+                    and counted({n: v.got for n, v in s.fields.items()})]
+            return polygon_svg(given["polygon"], given["point"], ref, mine,
+                               title=f"{problem.title}: the ray and the crossings")
+        points = verdict.fields.get("points") if verdict is not None else None
+        if points is None:
+            return ""
+        stages: list[tuple[str, Mapping[str, Any]]] = []
+        if "window" in given and "viewport" in given:
+            v = given["viewport"]
+            stages.append(("viewport", {"": (v["xmin"], v["ymin"]), " ": (v["xmax"], v["ymin"]),
+                                        "  ": (v["xmax"], v["ymax"]),
+                                        "   ": (v["xmin"], v["ymax"])}))
+        elif isinstance(given.get("points"), Mapping):
+            stages.append(("as given", {n: tuple(c) for n, c in given["points"].items()}))
+            steps: dict[Any, dict[str, Any]] = {}
+            for r in trace.rows:
+                coords = tuple(r[a] for a in ("x", "y", "z") if r.get(a) is not None)
+                steps.setdefault(r.get("step"), {})[str(r.get("point"))] = coords
+            stages += [(f"after step {k}", pts) for k, pts in steps.items()]
+        if not stages or "after" not in stages[-1][0]:
+            stages.append(("reference", {str(n): tuple(c) for n, c in points.expected.items()}))
+        mine = {str(n): tuple(c) for n, c in (points.got or {}).items()
+                if isinstance(c, (list, tuple))}
+        return shapes_svg(stages, mine, title=f"{problem.title}: reference and your points")
+    except (TypeError, ValueError, KeyError, IndexError, ArithmeticError):
+        return ""  # a picture is a help, never a reason for a report to fail
 
 
 def render_html(results: Sequence[GradeResult], *, heading: str,
