@@ -266,7 +266,15 @@ def grade_submission(problem: Problem, sub: Submission) -> tuple[ProblemOutcome,
     except AnswerError as exc:
         return ProblemOutcome(problem.id, None, "unreadable", str(exc),
                               max_score=Fraction(problem.marks)), None
-    result = grade(problem, answer)
+    try:
+        result = grade(problem, answer)
+    except Exception as exc:  # a bug must cost one answer, not the class's batch
+        if os.environ.get("GRADER_DEBUG"):
+            raise
+        return ProblemOutcome(problem.id, None, "unreadable",
+                              f"{sub.path}: could not be graded (internal error "
+                              f"{type(exc).__name__}: {exc}; please report it)",
+                              max_score=Fraction(problem.marks)), None
     cells = tuple(sorted({(s.reference, name) for s in result.steps if s.reference is not None
                           for name, v in s.fields.items()
                           if name not in ("k", "region") and not v.ok}))

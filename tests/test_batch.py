@@ -216,3 +216,22 @@ def test_bad_grade_arguments_exit_2(args, message, tmp_path, capsys):
     args = [a.replace("{sub}", str(sub)) for a in args]
     assert main(["grade", "--problems", str(Q13B), *args, "--out", str(tmp_path / "o")]) == 2
     assert message in capsys.readouterr().err
+
+
+def test_an_internal_error_on_one_answer_does_not_stop_the_batch(tmp_path, monkeypatch):
+    import grader.grade
+
+    sub = make_class(tmp_path)
+    real = grader.grade.grade
+
+    def flaky(problem, answer):
+        if answer.source.startswith("bob/"):
+            raise RuntimeError("boom")
+        return real(problem, answer)
+
+    monkeypatch.setattr(grader.grade, "grade", flaky)
+    result = grade_folder(PROBLEMS, sub, jobs=1)
+    files = statuses(result)
+    assert files["bob/u1-q13b.csv"][0] == "unreadable"
+    assert "internal error RuntimeError: boom" in files["bob/u1-q13b.csv"][1]
+    assert files["ann/u1-q12a.csv"][0] == "graded"
