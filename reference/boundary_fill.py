@@ -27,30 +27,7 @@ pockets touch only at a corner, so only the 8-connected fill reaches the second.
 
 from __future__ import annotations
 
-from collections.abc import Mapping
-from typing import Any
-
 from reference import fill_common as fc
-from reference.kind import Kind
 
-
-def prepare(given: Mapping[str, Any], options: Mapping[str, Any]) -> fc.Params:
-    return fc.prepare(given, options, "boundary")
-
-
-KIND = Kind(
-    name="boundary_fill",
-    title="Boundary fill",
-    given_schema=fc.given_schema("boundary"),
-    options_schema=fc.OPTIONS_SCHEMA,
-    setup_fields=(),
-    step_fields=fc.STEP_FIELDS,
-    result_fields=fc.RESULT_FIELDS,
-    columns=fc.COLUMNS,
-    mutants=fc.mutants("boundary"),
-    explain=fc.explain,
-    prepare=prepare, setup=fc.setup, first=fc.first, step=fc.step, from_row=fc.from_row,
-    row=fc.row, result=fc.result, estimate=fc.estimate,
-    steps_graded=lambda p: p.grade_order,
-    doc=__doc__ or "",
-)
+KIND = fc.make_kind("boundary", "boundary_fill", "Boundary fill", __doc__ or "")
+prepare = KIND.prepare

@@ -34,7 +34,7 @@ from reference.inside_common import (
     GIVEN_SCHEMA,
     IGNORED,
     Number,
-    Point,
+    PolygonParams,
     boundary_edges,
     crossing,
     edge,
@@ -46,19 +46,8 @@ from reference.kind import Column, Field, Kind, Mutant, Row, exact
 
 
 @dataclass(frozen=True)
-class Params:
-    polygon: tuple[Point, ...]
-    point: Point
-    on_edges: tuple[int, ...]    # the edges the point lies on; empty when off the boundary
+class Params(PolygonParams):
     rule: str = "half_open"      # another rule only in a mutant (inside_common.RULES)
-
-    @property
-    def n(self) -> int:
-        return len(self.polygon)
-
-    @property
-    def boundary(self) -> bool:
-        return bool(self.on_edges)
 
 
 @dataclass(frozen=True)

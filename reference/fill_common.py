@@ -20,6 +20,7 @@ from reference.kind import (
     POINT_SCHEMA,
     Column,
     Field,
+    Kind,
     Mutant,
     Row,
     SolverError,
@@ -469,3 +470,28 @@ RESULT_FIELDS: tuple[Field, ...] = (
           doc="the filled set"),
 )
 COLUMNS: tuple[Column, ...] = (Column("k", ("k",)), Column("pixel (x, y)", ("x", "y")))
+
+
+def make_kind(mode: str, name: str, title: str, doc: str) -> Kind:
+    """The fill kind of ``mode`` ("boundary" or "flood"): the two differ only in which
+    pixels may be filled, so everything else is shared."""
+
+    def prepare_mode(given: Mapping[str, Any], options: Mapping[str, Any]) -> Params:
+        return prepare(given, options, mode)
+
+    return Kind(
+        name=name,
+        title=title,
+        given_schema=given_schema(mode),
+        options_schema=OPTIONS_SCHEMA,
+        setup_fields=(),
+        step_fields=STEP_FIELDS,
+        result_fields=RESULT_FIELDS,
+        columns=COLUMNS,
+        mutants=mutants(mode),
+        explain=explain,
+        prepare=prepare_mode, setup=setup, first=first, step=step, from_row=from_row,
+        row=row, result=result, estimate=estimate,
+        steps_graded=lambda p: p.grade_order,
+        doc=doc,
+    )

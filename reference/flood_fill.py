@@ -24,30 +24,7 @@ GeeksforGeeks' flood-fill example: the 2s reached from (4, 4) become 3s.
 
 from __future__ import annotations
 
-from collections.abc import Mapping
-from typing import Any
-
 from reference import fill_common as fc
-from reference.kind import Kind
 
-
-def prepare(given: Mapping[str, Any], options: Mapping[str, Any]) -> fc.Params:
-    return fc.prepare(given, options, "flood")
-
-
-KIND = Kind(
-    name="flood_fill",
-    title="Flood fill",
-    given_schema=fc.given_schema("flood"),
-    options_schema=fc.OPTIONS_SCHEMA,
-    setup_fields=(),
-    step_fields=fc.STEP_FIELDS,
-    result_fields=fc.RESULT_FIELDS,
-    columns=fc.COLUMNS,
-    mutants=fc.mutants("flood"),
-    explain=fc.explain,
-    prepare=prepare, setup=fc.setup, first=fc.first, step=fc.step, from_row=fc.from_row,
-    row=fc.row, result=fc.result, estimate=fc.estimate,
-    steps_graded=lambda p: p.grade_order,
-    doc=__doc__ or "",
-)
+KIND = fc.make_kind("flood", "flood_fill", "Flood fill", __doc__ or "")
+prepare = KIND.prepare

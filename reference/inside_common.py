@@ -80,6 +80,24 @@ def vertex(v: Any, what: str) -> Point:
     return coordinate(v[0], f"{what}[0]"), coordinate(v[1], f"{what}[1]")
 
 
+@dataclass(frozen=True)
+class PolygonParams:
+    """What both inside tests are given: the polygon, the point, and where the point
+    lies on the boundary (the edges through it; empty when it is off the boundary)."""
+
+    polygon: tuple[Point, ...]
+    point: Point
+    on_edges: tuple[int, ...]
+
+    @property
+    def n(self) -> int:
+        return len(self.polygon)
+
+    @property
+    def boundary(self) -> bool:
+        return bool(self.on_edges)
+
+
 def polygon_and_point(given: Mapping[str, Any]) -> tuple[tuple[Point, ...], Point]:
     """The polygon's vertices and the test point, checked.
 

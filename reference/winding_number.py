@@ -48,6 +48,7 @@ from reference.inside_common import (
     GIVEN_SCHEMA,
     IGNORED,
     Point,
+    PolygonParams,
     boundary_edges,
     boundary_refusal,
     crossing,
@@ -65,23 +66,12 @@ METHODS = ("crossings", "angles")
 
 
 @dataclass(frozen=True)
-class Params:
-    polygon: tuple[Point, ...]
-    point: Point
-    on_edges: tuple[int, ...]   # the edges the point lies on; empty when off the boundary
-    method: str
+class Params(PolygonParams):
+    method: str = "crossings"
     # students' variants, used only by the mutants:
     rule: str = "half_open"     # inside_common.RULES
     sign: int = 1               # −1: the direction of every contribution or angle reversed
     unsigned: bool = False      # every crossing counted +1 (the even-odd count)
-
-    @property
-    def n(self) -> int:
-        return len(self.polygon)
-
-    @property
-    def boundary(self) -> bool:
-        return bool(self.on_edges)
 
 
 @dataclass(frozen=True)
